@@ -1,7 +1,9 @@
 # lammps-palpha top-level build.
 #   Python extension (pip install .):  scikit-build-core sets SKBUILD -> PALPHA_BUILD_PYTHON
 #   C++ unit tests:                     -DPALPHA_BUILD_TESTS=ON [-DPALPHA_SANITIZE=ON]
-# The LAMMPS plugin (tier 1 and tier 2) drops in here as src/PALPHA/lammps (next issue).
+#   LAMMPS plugin palphaplugin.so:     -DPALPHA_BUILD_PLUGIN=ON (on under pip); tier 1 from the
+#                                       lammps wheel, tier 2 with -DLAMMPS_SOURCE_DIR/-DLAMMPS_BUILD_DIR
+#                                       (cmake/PalphaPlugin.cmake)
 cmake_minimum_required(VERSION 3.20)
 project(lammps_palpha VERSION 0.1.0 LANGUAGES CXX)
 
@@ -14,6 +16,7 @@ else()
   set(_palpha_pip OFF)
 endif()
 option(PALPHA_BUILD_PYTHON "Build the nanobind extension lammps_palpha._core" ${_palpha_pip})
+option(PALPHA_BUILD_PLUGIN "Build the LAMMPS plugin palphaplugin.so" ${_palpha_pip})
 option(PALPHA_BUILD_TESTS "Build the GoogleTest unit tests" OFF)
 option(PALPHA_SANITIZE "Build tests with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 if(_palpha_pip)
@@ -53,6 +56,15 @@ if(PALPHA_BUILD_PYTHON)
                                        "SHELL:-isystem ${Python_INCLUDE_DIRS}")
   install(TARGETS _core LIBRARY DESTINATION lammps_palpha)
   install(DIRECTORY potentials/ DESTINATION lammps_palpha/potentials FILES_MATCHING PATTERN "*.palpha")
+endif()
+
+if(PALPHA_BUILD_PLUGIN)
+  include(cmake/PalphaPlugin.cmake)
+  if(PALPHA_BUILD_PYTHON)
+    install(TARGETS palphaplugin LIBRARY DESTINATION lammps_palpha/plugin)
+  else()
+    install(TARGETS palphaplugin LIBRARY DESTINATION lib/lammps-palpha)
+  endif()
 endif()
 
 if(PALPHA_BUILD_TESTS)

@@ -4,7 +4,8 @@
 #   system (Debian): C++ compiler, CMake, Ninja, GoogleTest
 #   Python: a virtual environment ($PALPHA_VENV, default <repo>/.venv) with
 #           numpy, scipy, matplotlib, pytest, mpmath, nanobind,
-#           scikit-build-core and this package (pip install .)
+#           scikit-build-core, the PyPI LAMMPS wheel (tier 1, with MPICH)
+#           and this package (pip install .: extension + LAMMPS plugin)
 set -euo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 VENV=${PALPHA_VENV:-$ROOT/.venv}
@@ -35,7 +36,7 @@ if [ ! -x "$VENV/bin/python" ]; then
 fi
 "$VENV/bin/python" -m pip install -q --disable-pip-version-check \
   "numpy>=1.22" "scipy>=1.8" "matplotlib>=3.5" "pytest>=7" "mpmath>=1.3" \
-  "nanobind>=2.0" "scikit-build-core>=0.10"
+  "nanobind>=2.0" "scikit-build-core>=0.10" "lammps[mpi]==2025.7.22.4.0"
 # --no-build-isolation: build against the tools above, no second download;
 # warnings are errors for the project's own build (a user's pip install is not)
 "$VENV/bin/python" -m pip install -q --disable-pip-version-check --no-build-isolation \

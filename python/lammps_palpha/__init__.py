@@ -13,7 +13,8 @@ Public API (stable; see doc/python.md):
     solve_alpha(mat, rho, e, alpha_old, method="newton", tol=1e-10, max_iter=50, alpha_guess=None),
     alpha_predictor(alpha_prev, rho_prev, rho, alpha_plastic),
     alpha_rate_path(mat, rho_path, e_path, alpha0=None, ...),
-    hugoniot(mat, piston_speed).
+    hugoniot(mat, piston_speed),
+    plugin_dir(), plugin_path(), lammps(*args, **kw)  (LAMMPS with our styles; doc/python.md).
 """
 
 from __future__ import annotations
@@ -24,6 +25,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import _core
+from . import lammps_env
+from .lammps_env import plugin_dir, plugin_path, lammps
+
+# the Python `lammps` module finds our styles after `import lammps_palpha`
+lammps_env.prepare()
 
 __all__ = [
     "Material", "load_material", "potentials_dir", "tillotson", "tillotson_regime",
@@ -31,6 +37,7 @@ __all__ = [
     "unloaded_alpha", "porous_pressure", "porous_sound_speed", "solve_alpha", "AlphaSolution",
     "alpha_predictor",
     "alpha_rate_path", "hugoniot", "HugoniotResult",
+    "plugin_dir", "plugin_path", "lammps",
 ]
 
 REGIMES = ("compressed", "cold", "hybrid", "expanded")

@@ -1,0 +1,104 @@
+/* ----------------------------------------------------------------------
+   lammps-palpha: LAMMPS styles (CPU). compute sph/palpha/atom.
+
+   Per-atom SPH state of fix sph/palpha, by keyword. Values are those of
+   the last force evaluation (P, c, alpha, solver data) and the state at
+   the end of the step (rho, e, alpha_p). Without porosity, alpha and
+   alpha_p are 1 and the solver columns 0: nothing is stored for them.
+------------------------------------------------------------------------- */
+
+#include "compute_sph_palpha_atom.h"
+
+#include "fix_sph_palpha.h"
+
+#include "atom.h"
+#include "error.h"
+#include "memory.h"
+#include "modify.h"
+#include "update.h"
+
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using F = FixSPHPalpha;
+
+namespace {
+struct Column {
+  const char *key;
+  int field;
+  double fallback;    // value when the field is not stored (no porosity)
+};
+const Column columns[] = {
+    {"rho", F::RHO, 0.0},           {"e", F::ENERGY, 0.0},         {"pressure", F::PRESS, 0.0},
+    {"sound", F::SOUND, 0.0},       {"alpha", F::ALPHA, 1.0},      {"alpha_p", F::ALPHA_P, 1.0},
+    {"iterations", F::ITER, 0.0},   {"residual", F::RESID, 0.0},   {"flags", F::FLAGS, 0.0},
+    {"drho", F::DRHO_C, 0.0},       {"de", F::DE_C, 0.0},
+};
+constexpr int ncolumns = sizeof(columns) / sizeof(columns[0]);
+}    // namespace
+
+ComputeSPHPalphaAtom::ComputeSPHPalphaAtom(LAMMPS *lmp, int narg, char **arg) :
+    Compute(lmp, narg, arg), nmax(0), vec(nullptr), array(nullptr), fix(nullptr)
+{
+  if (narg < 4) utils::missing_cmd_args(FLERR, "compute sph/palpha/atom", error);
+  for (int iarg = 3; iarg < narg; ++iarg) {
+    int k = 0;
+    while (k < ncolumns && strcmp(arg[iarg], columns[k].key) != 0) ++k;
+    if (k == ncolumns)
+      error->all(FLERR,
+                 "Unknown compute sph/palpha/atom keyword: {} (allowed: rho, e, pressure, sound, "
+                 "alpha, alpha_p, iterations, residual, flags, drho, de)",
+                 arg[iarg]);
+    what.push_back(k);
+  }
+  peratom_flag = 1;
+  size_peratom_cols = what.size() == 1 ? 0 : static_cast<int>(what.size());
+}
+
+ComputeSPHPalphaAtom::~ComputeSPHPalphaAtom()
+{
+  memory->destroy(vec);
+  memory->destroy(array);
+}
+
+void ComputeSPHPalphaAtom::init()
+{
+  auto fixes = modify->get_fix_by_style("^sph/palpha");
+  if (fixes.empty()) error->all(FLERR, "Compute sph/palpha/atom requires fix sph/palpha");
+  fix = dynamic_cast<FixSPHPalpha *>(fixes.front());
+}
+
+void ComputeSPHPalphaAtom::compute_peratom()
+{
+  invoked_peratom = update->ntimestep;
+  if (atom->nmax > nmax) {
+    nmax = atom->nmax;
+    if (size_peratom_cols == 0) {
+      memory->destroy(vec);
+      memory->create(vec, nmax, "sph/palpha/atom:vec");
+      vector_atom = vec;
+    } else {
+      memory->destroy(array);
+      memory->create(array, nmax, size_peratom_cols, "sph/palpha/atom:array");
+      array_atom = array;
+    }
+  }
+  const int nlocal = atom->nlocal;
+  const int *mask = atom->mask;
+  for (size_t k = 0; k < what.size(); ++k) {
+    const Column &col = columns[what[k]];
+    const double *src = fix->has(col.field) ? fix->field(col.field) : nullptr;
+    for (int i = 0; i < nlocal; ++i) {
+      const double val = (mask[i] & groupbit) ? (src ? src[i] : col.fallback) : 0.0;
+      if (size_peratom_cols == 0)
+        vec[i] = val;
+      else
+        array[i][k] = val;
+    }
+  }
+}
+
+double ComputeSPHPalphaAtom::memory_usage()
+{
+  return static_cast<double>(nmax) * (size_peratom_cols ? size_peratom_cols : 1) * sizeof(double);
+}

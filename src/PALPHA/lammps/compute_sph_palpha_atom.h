@@ -1,0 +1,39 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   lammps-palpha: compute sph/palpha/atom (doc/lammps/compute_sph_palpha_atom.rst)
+------------------------------------------------------------------------- */
+
+#ifdef COMPUTE_CLASS
+// clang-format off
+ComputeStyle(sph/palpha/atom,ComputeSPHPalphaAtom);
+// clang-format on
+#else
+
+#ifndef LMP_COMPUTE_SPH_PALPHA_ATOM_H
+#define LMP_COMPUTE_SPH_PALPHA_ATOM_H
+
+#include "compute.h"
+
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class ComputeSPHPalphaAtom : public Compute {
+ public:
+  ComputeSPHPalphaAtom(class LAMMPS *, int, char **);
+  ~ComputeSPHPalphaAtom() override;
+  void init() override;
+  void compute_peratom() override;
+  double memory_usage() override;
+
+ private:
+  std::vector<int> what;
+  int nmax;
+  double *vec;
+  double **array;
+  class FixSPHPalpha *fix;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,508 @@
+/* ----------------------------------------------------------------------
+   lammps-palpha: LAMMPS styles (CPU). fix sph/palpha.
+
+   Time integration (per step of size dt, a = f/m after all fixes):
+     predictor  v_half = v_n + dt/2 a_n,   x_{n+1} = x_n + dt v_half,
+                v* = v_half + dt/2 a_n,  rho* = rho_n + dt rho'_n,  e* = e_n + dt e'_n
+     force evaluation at (x_{n+1}, v*, rho*, e*)  ->  a*, rho'*, e'*
+     corrector  v_{n+1} = v* + dt/2 (a* - a_n),  rho_{n+1} = rho* + dt/2 (rho'* - rho'_n), ...
+   i.e. velocity Verlet for x, v and Heun's method for rho, e, both second
+   order. The derivatives of the last evaluation are part of the state
+   (committed in final_integrate, written to restart files), so a run split
+   by `run` or by write_restart/read_restart continues on the same
+   trajectory: the setup force evaluation of a new run serves output only.
+------------------------------------------------------------------------- */
+
+#include "fix_sph_palpha.h"
+
+#include "pair_sph_tillotson_palpha.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "output.h"
+#include "update.h"
+#include "utils.h"
+
+#include "physics/alpha_solver_kernel.h"
+
+#include <cmath>
+#include <cstring>
+#include <mpi.h>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+namespace {
+const char *const custom_name[] = {"palpha_rho", "palpha_e", "palpha_alpha", "palpha_alpha_p"};
+}
+
+/* ---------------------------------------------------------------------- */
+
+FixSPHPalpha::FixSPHPalpha(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), pair(nullptr)
+{
+  time_integrate = 1;
+  restart_peratom = 1;
+  nevery = 1;
+
+  for (int f = 0; f < NFIELD; ++f) {
+    active[f] = persist[f] = 0;
+    custom[f] = -1;
+    arr[f] = nullptr;
+  }
+
+  adapt = 1;
+  cfl = 0.3;
+  frac_rho = 0.02;
+  frac_e = 0.2;
+  dalpha_max = 0.02;
+  dt_max = 0.0;
+  dt_min = 0.0;
+  dt_last = 0.0;
+  rate_alpha_max = 0.0;
+
+  int iarg = 3;
+  auto positive = [&](const char *key) {
+    if (iarg + 1 >= narg) utils::missing_cmd_args(FLERR, std::string("fix sph/palpha ") + key, error);
+    const double v = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+    if (!(v > 0.0))
+      error->all(FLERR, "Fix sph/palpha keyword {} must be > 0, got {}", key, arg[iarg + 1]);
+    return v;
+  };
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "adapt") == 0) {
+      if (iarg + 1 >= narg) utils::missing_cmd_args(FLERR, "fix sph/palpha adapt", error);
+      adapt = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+    } else if (strcmp(arg[iarg], "cfl") == 0) {
+      cfl = positive("cfl");
+      if (cfl > 1.0) error->all(FLERR, "Fix sph/palpha keyword cfl must be in (0, 1], got {}", cfl);
+    } else if (strcmp(arg[iarg], "drho") == 0) {
+      frac_rho = positive("drho");
+    } else if (strcmp(arg[iarg], "de") == 0) {
+      frac_e = positive("de");
+    } else if (strcmp(arg[iarg], "dalpha") == 0) {
+      dalpha_max = positive("dalpha");
+    } else if (strcmp(arg[iarg], "dtmax") == 0) {
+      dt_max = positive("dtmax");
+    } else if (strcmp(arg[iarg], "dtmin") == 0) {
+      dt_min = positive("dtmin");
+    } else {
+      error->all(FLERR,
+                 "Unknown fix sph/palpha keyword: {} (allowed: adapt, cfl, drho, de, dalpha, "
+                 "dtmax, dtmin)",
+                 arg[iarg]);
+    }
+    iarg += 2;
+  }
+  if (dt_max > 0.0 && dt_min > dt_max)
+    error->all(FLERR, "Fix sph/palpha: dtmin {} is larger than dtmax {}", dt_min, dt_max);
+
+  // the layout follows the pair style, which must exist with its materials
+  pair = dynamic_cast<PairSPHTillotsonPalpha *>(force->pair_match("^sph/tillotson/palpha", 0));
+  if (!pair)
+    error->all(FLERR,
+               "Fix sph/palpha requires pair_style sph/tillotson/palpha to be defined before "
+               "the fix");
+  if (!pair->materials_set())
+    error->all(FLERR, "Fix sph/palpha requires the pair_coeff * * material line before the fix");
+  if (modify->get_fix_by_style("^sph/palpha").size() > 0)
+    error->all(FLERR, "Only one fix sph/palpha may be defined");
+
+  layout_ = pair->layout();
+  const int core[] = {RHO, ENERGY, DRHO_C, DE_C, AX, AY, AZ, VALID};
+  for (int f : core) active[f] = persist[f] = 1;
+  active[PRESS] = active[SOUND] = active[DRHO] = active[DE] = 1;
+  if (layout_ != SOLID) {
+    active[ALPHA] = persist[ALPHA] = 1;
+    active[ALPHA_P] = persist[ALPHA_P] = 1;
+    active[ALPHA_T] = 1;
+    if (layout_ == IMPLICIT) {
+      active[RHO_S] = persist[RHO_S] = 1;
+      active[ALPHA_P_T] = active[RHO_S_T] = 1;
+      active[ITER] = active[RESID] = active[FLAGS] = 1;
+    } else {
+      active[DALPHA] = persist[DALPHA] = 1;
+    }
+  }
+  npersist = 0;
+  for (int f = 0; f < NFIELD; ++f) npersist += persist[f];
+  maxexchange = npersist;
+
+  // the state users may read and set with standard commands (set, dump
+  // custom, compute property/atom) is held in atom custom vectors
+  const int visible[] = {RHO, ENERGY, ALPHA, ALPHA_P};
+  for (int k = 0; k < 4; ++k) {
+    const int f = visible[k];
+    if (!active[f]) continue;
+    int flag, cols;
+    if (atom->find_custom(custom_name[k], flag, cols) >= 0)
+      error->all(FLERR, "Fix sph/palpha: per-atom property {} already exists", custom_name[k]);
+    custom[f] = atom->add_custom(custom_name[k], 1, 0);
+  }
+
+  grow_arrays(atom->nmax);
+  atom->add_callback(Atom::GROW);
+  atom->add_callback(Atom::RESTART);
+  for (int i = 0; i < atom->nlocal; ++i) init_atom(i);
+}
+
+/* ---------------------------------------------------------------------- */
+
+FixSPHPalpha::~FixSPHPalpha()
+{
+  if (copymode) return;
+  atom->delete_callback(id, Atom::GROW);
+  atom->delete_callback(id, Atom::RESTART);
+  for (int f = 0; f < NFIELD; ++f) {
+    if (!active[f]) continue;
+    if (custom[f] >= 0)
+      atom->remove_custom(custom[f], 1, 0);
+    else
+      memory->destroy(arr[f]);
+  }
+}
+
+int FixSPHPalpha::setmask()
+{
+  return INITIAL_INTEGRATE | FINAL_INTEGRATE | END_OF_STEP | PRE_FORCE;
+}
+
+void FixSPHPalpha::post_constructor()
+{
+  refresh_custom();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPHPalpha::init()
+{
+  auto *p = dynamic_cast<PairSPHTillotsonPalpha *>(force->pair_match("^sph/tillotson/palpha", 0));
+  if (!p) error->all(FLERR, "Fix sph/palpha requires pair_style sph/tillotson/palpha");
+  if (p->layout() != layout_)
+    error->all(FLERR,
+               "Fix sph/palpha was defined for porosity closure layout {} but the pair style now "
+               "uses {}: define the fix after the final pair_style",
+               layout_, p->layout());
+  pair = p;
+  if (layout_ == RATE) {
+    if (!(dalpha_max > 0.0)) error->all(FLERR, "Fix sph/palpha dalpha must be > 0");
+  }
+  refresh_custom();
+}
+
+void FixSPHPalpha::refresh_custom()
+{
+  for (int f = 0; f < NFIELD; ++f)
+    if (active[f] && custom[f] >= 0) arr[f] = atom->dvector[custom[f]];
+}
+
+/* ----------------------------------------------------------------------
+   default state of a new atom: at rest, e = 0, bulk density rho_s0/alpha0
+------------------------------------------------------------------------- */
+
+void FixSPHPalpha::init_atom(int i)
+{
+  const palpha::Material &m = pair->material(atom->type[i]);
+  const bool porous = layout_ != SOLID && m.por.crush != palpha::CRUSH_NONE;
+  const double a0 = porous ? m.por.alpha0 : 1.0;
+  for (int f = 0; f < NFIELD; ++f)
+    if (active[f]) arr[f][i] = 0.0;
+  arr[RHO][i] = m.eos.rho0 / a0;
+  if (active[ALPHA]) {
+    arr[ALPHA][i] = arr[ALPHA_P][i] = arr[ALPHA_T][i] = a0;
+    if (active[ALPHA_P_T]) arr[ALPHA_P_T][i] = a0;
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPHPalpha::setup_pre_force(int /*vflag*/)
+{
+  // the setup evaluation sees the committed state
+  refresh_custom();
+  if (layout_ == RATE)
+    for (int i = 0; i < atom->nlocal; ++i) arr[ALPHA_T][i] = arr[ALPHA][i];
+}
+
+void FixSPHPalpha::setup(int /*vflag*/)
+{
+  refresh_custom();
+  // A first run takes its step from the setup evaluation; a continued run
+  // (restart, or a second `run`) keeps the step it had, so that it stays on
+  // the trajectory of an uninterrupted run.
+  int fresh = 0;
+  const int nlocal = atom->nlocal;
+  for (int i = 0; i < nlocal; ++i)
+    if ((atom->mask[i] & groupbit) && arr[VALID][i] == 0.0) fresh = 1;
+  int any;
+  MPI_Allreduce(&fresh, &any, 1, MPI_INT, MPI_MAX, world);
+  rate_alpha_max = 0.0;
+  if (adapt && any) apply_dt(compute_dt());
+  dt_last = update->dt;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPHPalpha::initial_integrate(int /*vflag*/)
+{
+  refresh_custom();
+  double **x = atom->x, **v = atom->v, **f = atom->f;
+  const double *rmass = atom->rmass, *mass = atom->mass;
+  const int *type = atom->type, *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  const double dt = update->dt, hdt = 0.5 * dt;
+  double *rho = arr[RHO], *e = arr[ENERGY], *drc = arr[DRHO_C], *dec = arr[DE_C];
+  double *ax = arr[AX], *ay = arr[AY], *az = arr[AZ], *valid = arr[VALID];
+
+  for (int i = 0; i < nlocal; ++i) {
+    if (!(mask[i] & groupbit)) continue;
+    if (valid[i] == 0.0) {
+      // first step of this atom: derivatives of the setup evaluation
+      const double im = 1.0 / (rmass ? rmass[i] : mass[type[i]]);
+      ax[i] = f[i][0] * im;
+      ay[i] = f[i][1] * im;
+      az[i] = f[i][2] * im;
+      drc[i] = arr[DRHO][i];
+      dec[i] = arr[DE][i];
+      if (active[DALPHA]) arr[DALPHA][i] = 0.0;
+      valid[i] = 1.0;
+    }
+    v[i][0] += hdt * ax[i];
+    v[i][1] += hdt * ay[i];
+    v[i][2] += hdt * az[i];
+    x[i][0] += dt * v[i][0];
+    x[i][1] += dt * v[i][1];
+    x[i][2] += dt * v[i][2];
+    v[i][0] += hdt * ax[i];
+    v[i][1] += hdt * ay[i];
+    v[i][2] += hdt * az[i];
+    rho[i] += dt * drc[i];
+    e[i] += dt * dec[i];
+    if (layout_ == RATE) {
+      // explicit closure: alpha at the predicted state, kept on [1, alpha_p]
+      double a = arr[ALPHA][i] + dt * arr[DALPHA][i];
+      a = a < 1.0 ? 1.0 : (a > arr[ALPHA_P][i] ? arr[ALPHA_P][i] : a);
+      arr[ALPHA_T][i] = a;
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPHPalpha::final_integrate()
+{
+  refresh_custom();
+  double **v = atom->v, **f = atom->f;
+  const double *rmass = atom->rmass, *mass = atom->mass;
+  const int *type = atom->type, *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  const double dt = update->dt, hdt = 0.5 * dt;
+  double *rho = arr[RHO], *e = arr[ENERGY], *drc = arr[DRHO_C], *dec = arr[DE_C];
+  double *ax = arr[AX], *ay = arr[AY], *az = arr[AZ];
+  const double *drho = arr[DRHO], *de = arr[DE];
+  double ramax = 0.0;
+
+  for (int i = 0; i < nlocal; ++i) {
+    if (!(mask[i] & groupbit)) continue;
+    const double im = 1.0 / (rmass ? rmass[i] : mass[type[i]]);
+    const double a0 = f[i][0] * im, a1 = f[i][1] * im, a2 = f[i][2] * im;
+    v[i][0] += hdt * (a0 - ax[i]);
+    v[i][1] += hdt * (a1 - ay[i]);
+    v[i][2] += hdt * (a2 - az[i]);
+    ax[i] = a0;
+    ay[i] = a1;
+    az[i] = a2;
+    const double rdot = 0.5 * (drc[i] + drho[i]), edot = 0.5 * (dec[i] + de[i]);
+    rho[i] += hdt * (drho[i] - drc[i]);
+    e[i] += hdt * (de[i] - dec[i]);
+    drc[i] = drho[i];
+    dec[i] = de[i];
+
+    if (layout_ == IMPLICIT) {
+      ramax = std::max(ramax, std::fabs(arr[ALPHA_T][i] - arr[ALPHA][i]));
+      arr[ALPHA][i] = arr[ALPHA_T][i];
+      arr[ALPHA_P][i] = arr[ALPHA_P_T][i];
+      arr[RHO_S][i] = arr[RHO_S_T][i];
+    } else if (layout_ == RATE) {
+      const palpha::Material &m = pair->material(type[i]);
+      if (m.por.crush == palpha::CRUSH_NONE) continue;
+      const palpha::AlphaRateStep s =
+          palpha::alpha_rate_step(m, arr[ALPHA][i], arr[ALPHA_P][i], rho[i] - dt * rdot,
+                                  e[i] - dt * edot, rdot, edot, dt, pair->rate_dalpha(),
+                                  pair->rate_substeps());
+      const double da = s.alpha - arr[ALPHA][i];
+      ramax = std::max(ramax, std::fabs(da));
+      arr[DALPHA][i] = dt > 0.0 ? da / dt : 0.0;
+      arr[ALPHA][i] = s.alpha;
+      arr[ALPHA_P][i] = s.alpha_p;
+      if (s.substeps < 0) pair->count_rate_failure();
+    }
+  }
+  rate_alpha_max = dt > 0.0 ? ramax / dt : 0.0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSPHPalpha::end_of_step()
+{
+  if (!adapt) return;
+  apply_dt(compute_dt());
+}
+
+/* ----------------------------------------------------------------------
+   time step: Courant factor times the signal-velocity bound of the last
+   force evaluation, and the limits on the relative change of rho and e
+   (and on the change of alpha) per step
+------------------------------------------------------------------------- */
+
+double FixSPHPalpha::compute_dt()
+{
+  double dt = cfl * pair->signal_dt();
+  const int nlocal = atom->nlocal;
+  const int *mask = atom->mask, *type = atom->type;
+  const double *rho = arr[RHO], *e = arr[ENERGY], *drho = arr[DRHO], *de = arr[DE];
+  for (int i = 0; i < nlocal; ++i) {
+    if (!(mask[i] & groupbit)) continue;
+    if (drho[i] != 0.0) dt = std::min(dt, frac_rho * rho[i] / std::fabs(drho[i]));
+    if (de[i] != 0.0) {
+      // relative to |e| plus a scale of the material, 1e-3 A/rho0 (e = 0 at rest)
+      const palpha::Material &m = pair->material(type[i]);
+      const double escale = 1.0e-3 * m.eos.A / m.eos.rho0;
+      dt = std::min(dt, frac_e * (std::fabs(e[i]) + escale) / std::fabs(de[i]));
+    }
+  }
+  if (rate_alpha_max > 0.0) dt = std::min(dt, dalpha_max / rate_alpha_max);
+  if (dt_max > 0.0) dt = std::min(dt, dt_max);
+  double all;
+  MPI_Allreduce(&dt, &all, 1, MPI_DOUBLE, MPI_MIN, world);
+  if (!(all < 1.0e300))
+    error->all(FLERR,
+               "Fix sph/palpha: no finite time step (no particle pairs and zero sound speed); use "
+               "dtmax or adapt no");
+  if (dt_min > 0.0 && all < dt_min)
+    error->all(FLERR, "Fix sph/palpha: time step {:.6g} fell below dtmin {:.6g} at step {}", all,
+               dt_min, update->ntimestep);
+  return all;
+}
+
+void FixSPHPalpha::apply_dt(double dt)
+{
+  dt_last = dt;
+  if (dt == update->dt) return;
+  update->update_time();
+  update->dt = dt;
+  update->dt_default = 0;
+  if (force->pair) force->pair->reset_dt();
+  for (auto &ifix : modify->get_fix_list()) ifix->reset_dt();
+  output->reset_dt();
+}
+
+void FixSPHPalpha::reset_dt() {}
+
+/* ----------------------------------------------------------------------
+   per-atom bookkeeping
+------------------------------------------------------------------------- */
+
+void FixSPHPalpha::grow_arrays(int nmax)
+{
+  for (int f = 0; f < NFIELD; ++f) {
+    if (!active[f]) continue;
+    if (custom[f] >= 0)
+      arr[f] = memory->grow(atom->dvector[custom[f]], nmax, "atom:dvector");
+    else
+      memory->grow(arr[f], nmax, "sph/palpha:state");
+  }
+}
+
+void FixSPHPalpha::copy_arrays(int i, int j, int /*delflag*/)
+{
+  refresh_custom();
+  for (int f = 0; f < NFIELD; ++f)
+    if (active[f]) arr[f][j] = arr[f][i];
+}
+
+void FixSPHPalpha::set_arrays(int i)
+{
+  refresh_custom();
+  init_atom(i);
+}
+
+int FixSPHPalpha::pack_exchange(int i, double *buf)
+{
+  refresh_custom();
+  int m = 0;
+  for (int f = 0; f < NFIELD; ++f)
+    if (persist[f]) buf[m++] = arr[f][i];
+  return m;
+}
+
+int FixSPHPalpha::unpack_exchange(int nlocal, double *buf)
+{
+  refresh_custom();
+  int m = 0;
+  for (int f = 0; f < NFIELD; ++f) {
+    if (!active[f]) continue;
+    arr[f][nlocal] = persist[f] ? buf[m++] : 0.0;
+  }
+  return m;
+}
+
+// restart record: count, mask of the stored fields, values in field order.
+// A restart written with another closure restores the fields both share;
+// the others start from the default state.
+int FixSPHPalpha::pack_restart(int i, double *buf)
+{
+  refresh_custom();
+  int m = 2, bits = 0;
+  for (int f = 0; f < NFIELD; ++f)
+    if (persist[f]) {
+      bits |= 1 << f;
+      buf[m++] = arr[f][i];
+    }
+  buf[0] = m;
+  buf[1] = bits;
+  return m;
+}
+
+void FixSPHPalpha::unpack_restart(int nlocal, int nth)
+{
+  refresh_custom();
+  double **extra = atom->extra;
+  int m = 0;
+  for (int k = 0; k < nth; ++k) m += static_cast<int>(extra[nlocal][m]);
+  const int count = static_cast<int>(extra[nlocal][m]);
+  const int bits = static_cast<int>(extra[nlocal][m + 1]);
+  init_atom(nlocal);
+  int k = m + 2;
+  bool complete = true;
+  for (int f = 0; f < NFIELD && k < m + count; ++f) {
+    if (!(bits & (1 << f))) {
+      if (persist[f]) complete = false;
+      continue;
+    }
+    const double val = extra[nlocal][k++];
+    if (active[f]) arr[f][nlocal] = val;
+  }
+  if (!complete) arr[VALID][nlocal] = 0.0;
+}
+
+int FixSPHPalpha::size_restart(int /*i*/)
+{
+  return npersist + 2;
+}
+
+int FixSPHPalpha::maxsize_restart()
+{
+  return npersist + 2;
+}
+
+double FixSPHPalpha::memory_usage()
+{
+  int n = 0;
+  for (int f = 0; f < NFIELD; ++f) n += active[f];
+  return static_cast<double>(n) * atom->nmax * sizeof(double);
+}

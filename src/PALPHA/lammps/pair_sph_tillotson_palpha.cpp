@@ -1,0 +1,617 @@
+/* ----------------------------------------------------------------------
+   lammps-palpha: LAMMPS styles (CPU). pair_style sph/tillotson/palpha.
+
+   One force evaluation:
+     1. EOS pass over owned atoms: P, c (and alpha) from rho, e with the
+        chosen porosity closure (particle_eos_kernel.h);
+     2. forward communication of rho, P, c, v to ghost atoms;
+     3. half-list pair loop: forces, drho/dt, de/dt (sph_kernel.h);
+     4. reverse communication of drho/dt, de/dt when newton_pair is on.
+------------------------------------------------------------------------- */
+
+#include "pair_sph_tillotson_palpha.h"
+
+#include "fix_sph_palpha.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "update.h"
+#include "utils.h"
+
+#include "host/material_io.h"
+#include "physics/particle_eos_kernel.h"
+#include "physics/sph_kernel.h"
+
+#include <cmath>
+#include <cstring>
+#include <mpi.h>
+
+using namespace LAMMPS_NS;
+using F = FixSPHPalpha;
+
+namespace {
+constexpr int MAXWARN = 10;    // per-rank warnings about failed solves before going quiet
+
+// broadcast a string from rank 0
+std::string bcast_string(const std::string &s, MPI_Comm world, int me)
+{
+  int n = me == 0 ? static_cast<int>(s.size()) : 0;
+  MPI_Bcast(&n, 1, MPI_INT, 0, world);
+  std::string out(n, '\0');
+  if (me == 0) out = s;
+  if (n > 0) MPI_Bcast(&out[0], n, MPI_CHAR, 0, world);
+  return out;
+}
+}    // namespace
+
+/* ---------------------------------------------------------------------- */
+
+PairSPHTillotsonPalpha::PairSPHTillotsonPalpha(LAMMPS *lmp) :
+    Pair(lmp), closure_(NEWTON), tol(1.0e-10), maxiter(20), av_alpha(1.0), av_beta(2.0),
+    av_eps(0.1), rate_step(1.0e-3), rate_maxsub(1000), have_materials(false), hsml(nullptr),
+    porous_type(nullptr), fix(nullptr), dt_signal(palpha::P_HUGE), nwarn(0)
+{
+  restartinfo = 1;
+  single_enable = 0;
+  one_coeff = 0;
+  manybody_flag = 0;
+  comm_forward = 6;
+  comm_reverse = 2;
+  stats = SolverStats{0, 0, 0, 0, 0, 0, 0, 0};
+}
+
+PairSPHTillotsonPalpha::~PairSPHTillotsonPalpha()
+{
+  if (copymode) return;
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+    memory->destroy(hsml);
+    memory->destroy(porous_type);
+  }
+}
+
+void PairSPHTillotsonPalpha::allocate()
+{
+  allocated = 1;
+  const int n = atom->ntypes;
+  memory->create(setflag, n + 1, n + 1, "pair:setflag");
+  memory->create(cutsq, n + 1, n + 1, "pair:cutsq");
+  memory->create(hsml, n + 1, n + 1, "pair:hsml");
+  memory->create(porous_type, n + 1, "pair:porous_type");
+  for (int i = 0; i <= n; ++i) {
+    porous_type[i] = 0;
+    for (int j = 0; j <= n; ++j) {
+      setflag[i][j] = 0;
+      hsml[i][j] = 0.0;
+    }
+  }
+  mats.assign(n + 1, palpha::Material());
+  names.assign(n + 1, std::string());
+}
+
+int PairSPHTillotsonPalpha::layout() const
+{
+  if (closure_ == NONE) return F::SOLID;
+  return closure_ == RATE ? F::RATE : F::IMPLICIT;
+}
+
+/* ----------------------------------------------------------------------
+   pair_style sph/tillotson/palpha [porosity newton|bisection|rate|none]
+     [tol T] [maxiter N] [viscosity alpha beta] [eps E]
+     [rate_dalpha D] [rate_substeps N]
+------------------------------------------------------------------------- */
+
+void PairSPHTillotsonPalpha::settings(int narg, char **arg)
+{
+  int iarg = 0;
+  auto need = [&](int n, const char *key) {
+    if (iarg + n >= narg) utils::missing_cmd_args(FLERR, std::string("pair_style sph/tillotson/palpha ") + key, error);
+  };
+  while (iarg < narg) {
+    const std::string key = arg[iarg];
+    if (key == "porosity") {
+      need(1, "porosity");
+      const std::string v = arg[iarg + 1];
+      if (v == "newton") closure_ = NEWTON;
+      else if (v == "bisection") closure_ = BISECTION;
+      else if (v == "rate") closure_ = RATE;
+      else if (v == "none") closure_ = NONE;
+      else
+        error->all(FLERR,
+                   "Pair style sph/tillotson/palpha: unknown porosity closure '{}' (allowed: "
+                   "newton, bisection, rate, none)",
+                   v);
+      iarg += 2;
+    } else if (key == "tol") {
+      need(1, "tol");
+      tol = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(tol >= 1.0e-15 && tol <= 1.0e-2))
+        error->all(FLERR, "Pair style sph/tillotson/palpha: tol must be in [1e-15, 1e-2], got {}",
+                   arg[iarg + 1]);
+      iarg += 2;
+    } else if (key == "maxiter") {
+      need(1, "maxiter");
+      maxiter = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (maxiter < 1 || maxiter > 1000)
+        error->all(FLERR, "Pair style sph/tillotson/palpha: maxiter must be in [1, 1000], got {}",
+                   arg[iarg + 1]);
+      iarg += 2;
+    } else if (key == "viscosity") {
+      need(2, "viscosity");
+      av_alpha = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      av_beta = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      if (!(av_alpha >= 0.0) || !(av_beta >= 0.0))
+        error->all(FLERR,
+                   "Pair style sph/tillotson/palpha: viscosity alpha and beta must be >= 0, got "
+                   "{} {}",
+                   arg[iarg + 1], arg[iarg + 2]);
+      iarg += 3;
+    } else if (key == "eps") {
+      need(1, "eps");
+      av_eps = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(av_eps > 0.0 && av_eps < 1.0))
+        error->all(FLERR, "Pair style sph/tillotson/palpha: eps must be in (0, 1), got {}",
+                   arg[iarg + 1]);
+      iarg += 2;
+    } else if (key == "rate_dalpha") {
+      need(1, "rate_dalpha");
+      rate_step = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(rate_step > 0.0 && rate_step < 1.0))
+        error->all(FLERR, "Pair style sph/tillotson/palpha: rate_dalpha must be in (0, 1), got {}",
+                   arg[iarg + 1]);
+      iarg += 2;
+    } else if (key == "rate_substeps") {
+      need(1, "rate_substeps");
+      rate_maxsub = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (rate_maxsub < 1)
+        error->all(FLERR, "Pair style sph/tillotson/palpha: rate_substeps must be >= 1, got {}",
+                   arg[iarg + 1]);
+      iarg += 2;
+    } else {
+      error->all(FLERR,
+                 "Unknown pair_style sph/tillotson/palpha keyword: {} (allowed: porosity, tol, "
+                 "maxiter, viscosity, eps, rate_dalpha, rate_substeps)",
+                 key);
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   pair_coeff * * FILE name_1 ... name_N    material of each atom type
+   pair_coeff I J h VALUE                   smoothing length (cutoff 2h)
+------------------------------------------------------------------------- */
+
+void PairSPHTillotsonPalpha::coeff(int narg, char **arg)
+{
+  if (!allocated) allocate();
+  const int n = atom->ntypes;
+  if (narg < 3)
+    error->all(FLERR,
+               "Incorrect args for pair coefficients: expected 'pair_coeff * * FILE name_1 ... "
+               "name_{}' or 'pair_coeff I J h VALUE'",
+               n);
+
+  if (strcmp(arg[2], "h") == 0) {
+    if (narg != 4)
+      error->all(FLERR, "Incorrect args for pair coefficients: 'pair_coeff I J h VALUE' takes one value");
+    int ilo, ihi, jlo, jhi;
+    utils::bounds(FLERR, arg[0], 1, n, ilo, ihi, error);
+    utils::bounds(FLERR, arg[1], 1, n, jlo, jhi, error);
+    const double h = utils::numeric(FLERR, arg[3], false, lmp);
+    if (!(h > 0.0) || !std::isfinite(h))
+      error->all(FLERR, "pair_coeff h must be a positive length (m), got {}", arg[3]);
+    int count = 0;
+    for (int i = ilo; i <= ihi; ++i)
+      for (int j = std::max(jlo, i); j <= jhi; ++j) {
+        hsml[i][j] = h;
+        setflag[i][j] = 1;
+        ++count;
+      }
+    if (count == 0) error->all(FLERR, "Incorrect args for pair coefficients: no type pair selected");
+    return;
+  }
+
+  if (strcmp(arg[0], "*") != 0 || strcmp(arg[1], "*") != 0)
+    error->all(FLERR,
+               "Incorrect args for pair coefficients: materials are set with 'pair_coeff * * FILE "
+               "name_1 ... name_N', got pair_coeff {} {}",
+               arg[0], arg[1]);
+  if (narg != 3 + n)
+    error->all(FLERR,
+               "Incorrect args for pair coefficients: 'pair_coeff * * {}' needs one material name "
+               "per atom type ({} types), got {}",
+               arg[2], n, narg - 3);
+
+  // rank 0 reads the file; the parsed parameters are broadcast
+  std::string path = arg[2];
+  if (comm->me == 0) {
+    FILE *fp = fopen(path.c_str(), "r");
+    if (fp)
+      fclose(fp);
+    else {
+      const std::string alt = utils::get_potential_file_path(path);
+      if (!alt.empty()) path = alt;
+    }
+  }
+  path = bcast_string(path, world, comm->me);
+  for (int t = 1; t <= n; ++t) {
+    std::string err;
+    palpha::io::NamedMaterial nm;
+    if (comm->me == 0) err = palpha::io::read_material(path, arg[2 + t], nm);
+    err = bcast_string(err, world, comm->me);
+    if (!err.empty()) error->all(FLERR, "pair_coeff material for atom type {}: {}", t, err);
+    MPI_Bcast(&nm.mat, sizeof(palpha::Material), MPI_BYTE, 0, world);
+    mats[t] = nm.mat;
+    names[t] = arg[2 + t];
+    porous_type[t] = nm.mat.por.crush != palpha::CRUSH_NONE;
+  }
+  material_file = path;
+  have_materials = true;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSPHTillotsonPalpha::check_atom_style()
+{
+  std::string style = atom->atom_style;
+  const auto slash = style.find('/');
+  if (slash != std::string::npos) style = style.substr(0, slash);    // atomic/kk
+  if (style != "atomic" && style != "sphere")
+    error->all(FLERR,
+               "Pair style sph/tillotson/palpha requires atom_style atomic (per-type mass) or "
+               "sphere (per-atom mass), got atom_style {}",
+               atom->atom_style);
+  if (!atom->rmass_flag) {
+    for (int t = 1; t <= atom->ntypes; ++t)
+      if (!atom->mass_setflag[t])
+        error->all(FLERR, "Pair style sph/tillotson/palpha: mass of atom type {} is not set", t);
+  }
+}
+
+void PairSPHTillotsonPalpha::init_style()
+{
+  if (strcmp(update->unit_style, "si") != 0)
+    error->all(FLERR, "Pair style sph/tillotson/palpha requires units si, got units {}",
+               update->unit_style);
+  check_atom_style();
+  if (!have_materials)
+    error->all(FLERR, "Pair style sph/tillotson/palpha: no materials, use 'pair_coeff * * FILE name_1 ... name_N'");
+  auto fixes = modify->get_fix_by_style("^sph/palpha");
+  if (fixes.empty())
+    error->all(FLERR, "Pair style sph/tillotson/palpha requires fix sph/palpha (it owns the per-atom state)");
+  fix = dynamic_cast<FixSPHPalpha *>(fixes.front());
+  if (!fix) error->all(FLERR, "Pair style sph/tillotson/palpha: fix sph/palpha has an unexpected type");
+  neighbor->add_request(this);
+}
+
+double PairSPHTillotsonPalpha::init_one(int i, int j)
+{
+  if (setflag[i][j] == 0) {
+    if (setflag[i][i] && setflag[j][j])
+      hsml[i][j] = 0.5 * (hsml[i][i] + hsml[j][j]);    // arithmetic mean, as for cutoffs
+    else
+      error->all(FLERR, "Pair style sph/tillotson/palpha: smoothing length h for atom types {} {} not set (pair_coeff {} {} h VALUE)", i, j, i, j);
+  }
+  hsml[j][i] = hsml[i][j];
+  return 2.0 * hsml[i][j];
+}
+
+/* ----------------------------------------------------------------------
+   step 1: per-particle EOS with the porosity closure
+------------------------------------------------------------------------- */
+
+void PairSPHTillotsonPalpha::eos_pass()
+{
+  const int nlocal = atom->nlocal;
+  const int *type = atom->type;
+  const double *rho = fix->field(F::RHO), *e = fix->field(F::ENERGY);
+  double *P = fix->field(F::PRESS), *c = fix->field(F::SOUND);
+  const int lay = layout();
+  const int method = closure_ == BISECTION ? palpha::ALPHA_BISECTION : palpha::ALPHA_NEWTON;
+  double dtmin = palpha::P_HUGE;
+  double nsolve = 0, isum = 0, imax = 0, nbis = 0, rmax = 0, nfail = 0;
+
+  for (int i = 0; i < nlocal; ++i) {
+    const int t = type[i];
+    const palpha::Material &m = mats[t];
+    palpha::ParticleEos r;
+    if (lay == F::IMPLICIT && porous_type[t]) {
+      double *ap = fix->field(F::ALPHA_P);
+      r = palpha::particle_eos_implicit(m, method, rho[i], e[i], ap[i], fix->field(F::RHO_S)[i],
+                                        tol, maxiter);
+      fix->field(F::ALPHA_T)[i] = r.alpha;
+      fix->field(F::ALPHA_P_T)[i] = r.alpha_p;
+      fix->field(F::RHO_S_T)[i] = r.alpha * rho[i];
+      fix->field(F::ITER)[i] = r.iterations;
+      fix->field(F::RESID)[i] = r.residual;
+      fix->field(F::FLAGS)[i] = r.bisection + 2 * (1 - r.converged);
+      nsolve += 1.0;
+      isum += r.iterations;
+      imax = std::max(imax, static_cast<double>(r.iterations));
+      nbis += r.bisection;
+      rmax = std::max(rmax, r.residual);
+    } else if (lay == F::RATE && porous_type[t]) {
+      r = palpha::particle_eos_fixed_alpha(m, rho[i], e[i], fix->field(F::ALPHA_T)[i],
+                                           fix->field(F::ALPHA_P)[i]);
+    } else {
+      r = palpha::particle_eos_fixed_alpha(m, rho[i], e[i], 1.0, 1.0);
+      if (lay == F::IMPLICIT) {
+        fix->field(F::ALPHA_T)[i] = fix->field(F::ALPHA_P_T)[i] = 1.0;
+        fix->field(F::RHO_S_T)[i] = rho[i];
+        fix->field(F::ITER)[i] = fix->field(F::RESID)[i] = fix->field(F::FLAGS)[i] = 0.0;
+      }
+    }
+    if (!r.converged) {
+      nfail += 1.0;
+      if (nwarn < MAXWARN) {
+        ++nwarn;
+        error->warning(FLERR,
+                       "Pair sph/tillotson/palpha: porosity/EOS solve failed for atom {} (type {}, "
+                       "rho {:.6g}, e {:.6g}, |F| {:.3g}) at step {}{}",
+                       atom->tag[i], t, rho[i], e[i], r.residual, update->ntimestep,
+                       nwarn == MAXWARN ? "; further failures on this rank are only counted "
+                                          "(compute sph/palpha/solver)"
+                                        : "");
+      }
+    }
+    P[i] = r.P;
+    c[i] = r.c;
+    dtmin = std::min(dtmin, palpha::pair_signal_dt(hsml[t][t], r.c, 0.0, av_alpha, av_beta));
+  }
+  dt_signal = dtmin;
+  stats.nsolve = nsolve;
+  stats.iter_sum = isum;
+  stats.iter_max = imax;
+  stats.nbisect = nbis;
+  stats.resid_max = rmax;
+  stats.nfail = nfail;
+  stats.total_solve += nsolve;
+  stats.total_fail += nfail;
+}
+
+/* ----------------------------------------------------------------------
+   steps 2-4
+------------------------------------------------------------------------- */
+
+void PairSPHTillotsonPalpha::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+
+  eos_pass();
+  comm->forward_comm(this);
+
+  double **x = atom->x, **v = atom->v, **f = atom->f;
+  const double *rmass = atom->rmass, *mass = atom->mass;
+  const int *type = atom->type;
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  const int newton_pair = force->newton_pair;
+  const int dim = domain->dimension;
+  const double *rho = fix->field(F::RHO), *P = fix->field(F::PRESS), *c = fix->field(F::SOUND);
+  double *drho = fix->field(F::DRHO), *de = fix->field(F::DE);
+  const int nclear = newton_pair ? nall : nlocal;
+  for (int i = 0; i < nclear; ++i) drho[i] = de[i] = 0.0;
+
+  double dtmin = dt_signal;
+  const int inum = list->inum;
+  const int *ilist = list->ilist, *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+
+  for (int ii = 0; ii < inum; ++ii) {
+    const int i = ilist[ii];
+    const int itype = type[i];
+    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
+    const double vxi = v[i][0], vyi = v[i][1], vzi = v[i][2];
+    const double mi = rmass ? rmass[i] : mass[itype];
+    const double rhoi = rho[i], ci = c[i];
+    const double pri = P[i] / (rhoi * rhoi);
+    double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0, dei = 0.0;
+    const int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+
+    for (int jj = 0; jj < jnum; ++jj) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const int jtype = type[j];
+      const double dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2];
+      const double r2 = dx * dx + dy * dy + dz * dz;
+      if (r2 >= cutsq[itype][jtype] || r2 == 0.0) continue;
+      const double h = hsml[itype][jtype];
+      const double r = std::sqrt(r2);
+      const double gw = palpha::cubic_spline_dwdr(dim, r, h) / r;    // grad_i W = gw (x_i - x_j)
+      const double vdotx = (vxi - v[j][0]) * dx + (vyi - v[j][1]) * dy + (vzi - v[j][2]) * dz;
+      const double mj = rmass ? rmass[j] : mass[jtype];
+      const double rhoj = rho[j], cj = c[j];
+      const double prj = P[j] / (rhoj * rhoj);
+      const palpha::ArtificialViscosity av =
+          palpha::monaghan_viscosity(vdotx, r2, h, ci, cj, rhoi, rhoj, av_alpha, av_beta, av_eps);
+      const double fpair = -mi * mj * (pri + prj + av.Pi) * gw;
+      const double cont = vdotx * gw;
+      fxi += fpair * dx;
+      fyi += fpair * dy;
+      fzi += fpair * dz;
+      drhoi += mj * cont;
+      dei += mj * (pri + 0.5 * av.Pi) * cont;
+      if (newton_pair || j < nlocal) {
+        f[j][0] -= fpair * dx;
+        f[j][1] -= fpair * dy;
+        f[j][2] -= fpair * dz;
+        drho[j] += mi * cont;
+        de[j] += mi * (prj + 0.5 * av.Pi) * cont;
+      }
+      if (av.mu < 0.0)
+        dtmin = std::min(dtmin, palpha::pair_signal_dt(h, std::max(ci, cj), av.mu, av_alpha, av_beta));
+      if (evflag) ev_tally(i, j, nlocal, newton_pair, 0.0, 0.0, fpair, dx, dy, dz);
+    }
+    f[i][0] += fxi;
+    f[i][1] += fyi;
+    f[i][2] += fzi;
+    drho[i] += drhoi;
+    de[i] += dei;
+  }
+  dt_signal = dtmin;
+
+  if (newton_pair) comm->reverse_comm(this);
+  if (vflag_fdotr) virial_fdotr_compute();
+}
+
+/* ---------------------------------------------------------------------- */
+
+int PairSPHTillotsonPalpha::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/,
+                                              int * /*pbc*/)
+{
+  const double *rho = fix->field(F::RHO), *P = fix->field(F::PRESS), *c = fix->field(F::SOUND);
+  double **v = atom->v;
+  int m = 0;
+  for (int k = 0; k < n; ++k) {
+    const int j = list[k];
+    buf[m++] = rho[j];
+    buf[m++] = P[j];
+    buf[m++] = c[j];
+    buf[m++] = v[j][0];
+    buf[m++] = v[j][1];
+    buf[m++] = v[j][2];
+  }
+  return m;
+}
+
+void PairSPHTillotsonPalpha::unpack_forward_comm(int n, int first, double *buf)
+{
+  double *rho = fix->field(F::RHO), *P = fix->field(F::PRESS), *c = fix->field(F::SOUND);
+  double **v = atom->v;
+  int m = 0;
+  for (int i = first; i < first + n; ++i) {
+    rho[i] = buf[m++];
+    P[i] = buf[m++];
+    c[i] = buf[m++];
+    v[i][0] = buf[m++];
+    v[i][1] = buf[m++];
+    v[i][2] = buf[m++];
+  }
+}
+
+int PairSPHTillotsonPalpha::pack_reverse_comm(int n, int first, double *buf)
+{
+  const double *drho = fix->field(F::DRHO), *de = fix->field(F::DE);
+  int m = 0;
+  for (int i = first; i < first + n; ++i) {
+    buf[m++] = drho[i];
+    buf[m++] = de[i];
+  }
+  return m;
+}
+
+void PairSPHTillotsonPalpha::unpack_reverse_comm(int n, int *list, double *buf)
+{
+  double *drho = fix->field(F::DRHO), *de = fix->field(F::DE);
+  int m = 0;
+  for (int k = 0; k < n; ++k) {
+    const int j = list[k];
+    drho[j] += buf[m++];
+    de[j] += buf[m++];
+  }
+}
+
+/* ----------------------------------------------------------------------
+   restart: settings, then per type the material name, its parameters and h
+------------------------------------------------------------------------- */
+
+void PairSPHTillotsonPalpha::write_restart_settings(FILE *fp)
+{
+  fwrite(&closure_, sizeof(int), 1, fp);
+  fwrite(&tol, sizeof(double), 1, fp);
+  fwrite(&maxiter, sizeof(int), 1, fp);
+  fwrite(&av_alpha, sizeof(double), 1, fp);
+  fwrite(&av_beta, sizeof(double), 1, fp);
+  fwrite(&av_eps, sizeof(double), 1, fp);
+  fwrite(&rate_step, sizeof(double), 1, fp);
+  fwrite(&rate_maxsub, sizeof(int), 1, fp);
+}
+
+void PairSPHTillotsonPalpha::read_restart_settings(FILE *fp)
+{
+  if (comm->me == 0) {
+    utils::sfread(FLERR, &closure_, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &tol, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &maxiter, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &av_alpha, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &av_beta, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &av_eps, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &rate_step, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &rate_maxsub, sizeof(int), 1, fp, nullptr, error);
+  }
+  MPI_Bcast(&closure_, 1, MPI_INT, 0, world);
+  MPI_Bcast(&tol, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&maxiter, 1, MPI_INT, 0, world);
+  MPI_Bcast(&av_alpha, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&av_beta, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&av_eps, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&rate_step, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&rate_maxsub, 1, MPI_INT, 0, world);
+}
+
+void PairSPHTillotsonPalpha::write_restart(FILE *fp)
+{
+  write_restart_settings(fp);
+  const int n = atom->ntypes;
+  const int have = have_materials ? 1 : 0;
+  fwrite(&have, sizeof(int), 1, fp);
+  for (int t = 1; t <= n && have; ++t) {
+    const int len = static_cast<int>(names[t].size());
+    fwrite(&len, sizeof(int), 1, fp);
+    fwrite(names[t].data(), 1, len, fp);
+    fwrite(&mats[t], sizeof(palpha::Material), 1, fp);
+  }
+  for (int i = 1; i <= n; ++i)
+    for (int j = i; j <= n; ++j) {
+      fwrite(&setflag[i][j], sizeof(int), 1, fp);
+      if (setflag[i][j]) fwrite(&hsml[i][j], sizeof(double), 1, fp);
+    }
+}
+
+void PairSPHTillotsonPalpha::read_restart(FILE *fp)
+{
+  read_restart_settings(fp);
+  allocate();
+  const int n = atom->ntypes;
+  const int me = comm->me;
+  int have = 0;
+  if (me == 0) utils::sfread(FLERR, &have, sizeof(int), 1, fp, nullptr, error);
+  MPI_Bcast(&have, 1, MPI_INT, 0, world);
+  for (int t = 1; t <= n && have; ++t) {
+    int len = 0;
+    std::string name;
+    if (me == 0) {
+      utils::sfread(FLERR, &len, sizeof(int), 1, fp, nullptr, error);
+      name.resize(len);
+      if (len > 0) utils::sfread(FLERR, &name[0], 1, len, fp, nullptr, error);
+      utils::sfread(FLERR, &mats[t], sizeof(palpha::Material), 1, fp, nullptr, error);
+    }
+    names[t] = bcast_string(name, world, me);
+    MPI_Bcast(&mats[t], sizeof(palpha::Material), MPI_BYTE, 0, world);
+    porous_type[t] = mats[t].por.crush != palpha::CRUSH_NONE;
+  }
+  have_materials = have != 0;
+  for (int i = 1; i <= n; ++i)
+    for (int j = i; j <= n; ++j) {
+      if (me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
+      MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
+      if (setflag[i][j]) {
+        if (me == 0) utils::sfread(FLERR, &hsml[i][j], sizeof(double), 1, fp, nullptr, error);
+        MPI_Bcast(&hsml[i][j], 1, MPI_DOUBLE, 0, world);
+      }
+    }
+}
+
+double PairSPHTillotsonPalpha::memory_usage()
+{
+  const int n = atom->ntypes + 1;
+  return static_cast<double>(n) * n * (2 * sizeof(double) + sizeof(int)) +
+      static_cast<double>(n) * sizeof(palpha::Material);
+}

@@ -1,0 +1,98 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   lammps-palpha: physics layer.
+
+   SPH building blocks for solid dynamics (Libersky & Petschek 1991; Benz &
+   Asphaug 1994), one function per equation, called by the CPU pair style,
+   the Kokkos pair style and the Python bindings alike:
+
+   - the M4 cubic spline kernel (Monaghan & Lattanzio 1985), support 2h,
+     with its radial derivative, in 1, 2 and 3 dimensions;
+   - Monaghan's artificial viscosity Pi_ij (Monaghan 1992, eq. 4.1);
+   - the signal-velocity time-step bound of one pair (Monaghan 1989).
+
+   The pair equations of DESIGN 2.3 in the symmetric form used here:
+     rho_i'  = sum_j m_j (v_i - v_j) . grad_i W_ij
+     v_i'    = -sum_j m_j (P_i/rho_i^2 + P_j/rho_j^2 + Pi_ij) grad_i W_ij
+     e_i'    = sum_j m_j (P_i/rho_i^2 + Pi_ij/2) (v_i - v_j) . grad_i W_ij
+   grad_i W_ij = dW/dr(r_ij) (x_i - x_j)/r_ij is antisymmetric in i, j, so
+   momentum is conserved pair by pair and kinetic + internal energy exactly
+   in the time-continuous equations (doc/lammps/pair_sph_tillotson_palpha.rst).
+------------------------------------------------------------------------- */
+
+#ifndef PALPHA_SPH_KERNEL_H
+#define PALPHA_SPH_KERNEL_H
+
+#include "palpha_macros.h"
+
+namespace palpha {
+
+// Normalisation sigma_d / h^d of the cubic spline (Monaghan 1992, eq. 2.6):
+// 2/3 (1D), 10/(7 pi) (2D), 1/pi (3D).
+PALPHA_INLINE double cubic_spline_norm(int dim, double h)
+{
+  const double pi = 3.14159265358979323846;
+  if (dim == 1) return 2.0 / (3.0 * h);
+  if (dim == 2) return 10.0 / (7.0 * pi * h * h);
+  return 1.0 / (pi * h * h * h);
+}
+
+// W(r, h) = sigma/h^d * { 1 - 3/2 q^2 + 3/4 q^3 (q < 1); 1/4 (2 - q)^3 (1 <= q < 2); 0 },  q = r/h
+PALPHA_INLINE double cubic_spline_w(int dim, double r, double h)
+{
+  const double q = r / h;
+  if (q >= 2.0) return 0.0;
+  const double s = cubic_spline_norm(dim, h);
+  if (q < 1.0) return s * (1.0 - q * q * (1.5 - 0.75 * q));
+  const double t = 2.0 - q;
+  return s * 0.25 * t * t * t;
+}
+
+// dW/dr; the gradient is grad_i W_ij = dW/dr (x_i - x_j)/r.
+PALPHA_INLINE double cubic_spline_dwdr(int dim, double r, double h)
+{
+  const double q = r / h;
+  if (q >= 2.0) return 0.0;
+  const double s = cubic_spline_norm(dim, h) / h;
+  if (q < 1.0) return s * q * (-3.0 + 2.25 * q);
+  const double t = 2.0 - q;
+  return -s * 0.75 * t * t;
+}
+
+// Monaghan artificial viscosity:
+//   mu_ij = h v_ij.x_ij / (r^2 + eps^2 h^2),
+//   Pi_ij = (-a_av cbar mu + b_av mu^2) / rhobar   for v_ij.x_ij < 0, else 0.
+// eps (0.1 by convention) keeps mu finite for close pairs.
+struct ArtificialViscosity {
+  double Pi;    // Pi_ij, same units as P/rho^2
+  double mu;    // mu_ij (<= 0 when the pair approaches), for the time step
+};
+
+PALPHA_INLINE ArtificialViscosity monaghan_viscosity(double vdotx, double r2, double h, double ci, double cj,
+                                                     double rhoi, double rhoj, double a_av, double b_av,
+                                                     double eps)
+{
+  ArtificialViscosity av;
+  av.Pi = 0.0;
+  av.mu = 0.0;
+  if (vdotx >= 0.0) return av;
+  const double mu = h * vdotx / (r2 + eps * eps * h * h);
+  const double cbar = 0.5 * (ci + cj);
+  const double rhobar = 0.5 * (rhoi + rhoj);
+  av.Pi = (-a_av * cbar * mu + b_av * mu * mu) / rhobar;
+  av.mu = mu;
+  return av;
+}
+
+// Time-step bound of one pair: h over the signal velocity with the viscous
+// terms of Monaghan (1989): dt <= h / (c (1 + 1.2 a_av) + 1.2 b_av |mu|).
+// The Courant factor is applied by the caller. The relative velocity enters
+// through mu (Galilean invariant: a uniformly moving body keeps its step).
+PALPHA_INLINE double pair_signal_dt(double h, double c, double mu, double a_av, double b_av)
+{
+  const double s = c * (1.0 + 1.2 * a_av) + 1.2 * b_av * p_fabs(mu);
+  return s > 0.0 ? h / s : P_HUGE;
+}
+
+}    // namespace palpha
+
+#endif
