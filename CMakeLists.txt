@@ -56,6 +56,8 @@ if(PALPHA_BUILD_PYTHON)
                                        "SHELL:-isystem ${Python_INCLUDE_DIRS}")
   install(TARGETS _core LIBRARY DESTINATION lammps_palpha)
   install(DIRECTORY potentials/ DESTINATION lammps_palpha/potentials FILES_MATCHING PATTERN "*.palpha")
+  install(FILES examples/planar-compaction/in.planar-compaction
+          DESTINATION lammps_palpha/examples/planar-compaction)
 endif()
 
 if(PALPHA_BUILD_PLUGIN)

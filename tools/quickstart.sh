@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# Main job (until the LAMMPS scene lands): set up, then compute the planar
-# compaction Rankine-Hugoniot states of DESIGN §6.2 with our own solver,
-# write EOS / crush-curve / Hugoniot plots for porous aluminium and pumice,
-# and a quick work-precision report of the alpha closures.
+# Main job: set up (tier 1: the PyPI LAMMPS wheel + our plugin), run the
+# planar compaction scene of DESIGN §6.2 in LAMMPS (porous aluminium,
+# 458 m/s piston, 3.5 us, 3296 particles), plot the profiles against our
+# Rankine-Hugoniot solution and print a one-line verdict. Also writes the
+# EOS / crush / Hugoniot pictures of the physics core.
 # Output: out/quickstart/ (or the directory given as $1).
 set -euo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -10,11 +11,11 @@ VENV=${PALPHA_VENV:-$ROOT/.venv}
 OUT=${1:-$ROOT/out/quickstart}
 cd "$ROOT"
 bash tools/setup.sh
-mkdir -p "$OUT"
-"$VENV/bin/lammps-palpha" materials
-"$VENV/bin/lammps-palpha" hugoniot porous.palpha porous_aluminium --piston 458
+mkdir -p "$OUT/compaction"
 "$VENV/bin/lammps-palpha" plots porous.palpha porous_aluminium --out "$OUT" --piston 458
-"$VENV/bin/lammps-palpha" plots porous.palpha pumice --out "$OUT"
-"$VENV/bin/python" bench/work_precision.py --quick --out "$OUT"
-"$VENV/bin/python" tools/compaction_verdict.py
-echo "quickstart: pictures and report in $OUT"
+rm -f "$OUT"/compaction/profile.*.dump
+( cd "$OUT/compaction" && "$VENV/bin/lmp" -in "$ROOT/examples/planar-compaction/in.planar-compaction" \
+    -log log.lammps -screen none -nocite )
+grep -E "^Loop time|^solver:" "$OUT/compaction/log.lammps"
+( cd "$OUT/compaction" && "$VENV/bin/python" "$ROOT/examples/planar-compaction/plot_profiles.py" --out "$OUT/compaction_profiles.png" )
+echo "quickstart: picture $OUT/compaction_profiles.png, LAMMPS log and dumps in $OUT/compaction"

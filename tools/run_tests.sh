@@ -21,6 +21,23 @@ run cmake --build build/asan -j2
 run ctest --test-dir build/asan -j2 --output-on-failure -E nvcc
 
 run "$VENV/bin/python" -m pytest -q -rs unittest/python
+# LAMMPS-level tests of the plugin (tier 1: the PyPI wheel's lmp, MPICH ranks)
+run "$VENV/bin/python" -m pytest -q -rs unittest/lammps
+
+# Tier 2: LAMMPS 4 Jul 2026 from Debian's source with KOKKOS + Open MPI,
+# built once (~12 min) and cached under ~/.cache/lammps-palpha; our plugin
+# is built against it and the same LAMMPS tests run through its lmp.
+if run bash tools/tier2/build_lammps.sh; then
+  T2ENV=${PALPHA_T2_ENV:-${PALPHA_CACHE:-$HOME/.cache/lammps-palpha}/tier2.env}
+  # shellcheck disable=SC1090
+  source "$T2ENV"
+  run cmake -S . -B build/plugin-tier2 -G Ninja -DPALPHA_BUILD_PLUGIN=ON \
+      -DLAMMPS_SOURCE_DIR="$PALPHA_T2_LAMMPS_SOURCE_DIR/src" -DLAMMPS_BUILD_DIR="$PALPHA_T2_LAMMPS_BUILD_DIR" \
+      -DCMAKE_MODULE_LINKER_FLAGS=-Wl,--allow-shlib-undefined
+  run cmake --build build/plugin-tier2
+  run env PALPHA_LMP="$ROOT/tools/tier2/lmp" PALPHA_MPIRUN="$PALPHA_T2_MPIRUN" \
+    PALPHA_PLUGIN_DIR="$ROOT/build/plugin-tier2" "$VENV/bin/python" -m pytest -q -rs unittest/lammps --deselect unittest/lammps/test_plugin_tier1.py
+fi
 
 echo
 if [ $status -eq 0 ]; then echo "run_tests: all parts passed"; else echo "run_tests: FAILURES (see above)"; fi

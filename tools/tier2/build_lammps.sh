@@ -97,7 +97,10 @@ say "updating private sid package lists ($APTDIR)"
 apt-get "${APT_OPTS[@]}" -qq update || die "apt-get update for sid failed (is $SID_MIRROR reachable?)"
 
 candidate() { apt-cache "${APT_OPTS[@]}" policy "$1" 2>/dev/null | awk '/Candidate:/{print $2}'; }
-has_bin() { apt-cache "${APT_OPTS[@]}" show "$1=$2" >/dev/null 2>&1; }
+has_bin() {  # binary package $1 in version $2 is in sid (apt-cache show exits 0 even when not)
+  apt-cache "${APT_OPTS[@]}" madison "$1" 2>/dev/null \
+    | awk -F'|' -v p="$1" -v v="$2" '{gsub(/ /, "", $1); gsub(/ /, "", $2)} $1 == p && $2 == v && /Packages/ {f = 1} END {exit !f}'
+}
 src_versions() { apt-cache "${APT_OPTS[@]}" showsrc lammps 2>/dev/null | awk '/^Version:/{print $2}' | sort -uV; }
 
 pick() {  # $1 name, $2 pinned version, $3 available? (function), $4 newest candidate
@@ -173,7 +176,7 @@ t1=$(date +%s)
 
 # ---- unpack: LAMMPS source, private Kokkos prefix, private runtime root ------------
 SRC=$T2/lammps
-if [ ! -f "$SRC/.unpacked" ]; then
+if [ "$(cat "$SRC/.unpacked" 2>/dev/null)" != "$orig_name" ]; then
   say "unpacking $orig_name"
   rm -rf "$SRC" "$SRC.tmp" "$SRC.tmp2"; mkdir -p "$SRC.tmp"
   tar -xf "$ORIG" -C "$SRC.tmp"
@@ -183,7 +186,7 @@ if [ ! -f "$SRC/.unpacked" ]; then
     [ -n "$top" ] && mv "$top" "$SRC.tmp2" && rmdir "$SRC.tmp" && mv "$SRC.tmp2" "$SRC.tmp"
   fi
   [ -d "$SRC.tmp/src" ] && [ -f "$SRC.tmp/cmake/CMakeLists.txt" ] || die "unexpected layout in $orig_name"
-  touch "$SRC.tmp/.unpacked"; mv "$SRC.tmp" "$SRC"
+  echo "$orig_name" > "$SRC.tmp/.unpacked"; mv "$SRC.tmp" "$SRC"
 fi
 [ -d "$SRC/src/KOKKOS" ] || die "$SRC/src/KOKKOS missing"
 LAMMPS_VERSION=$(sed -n 's/^#define LAMMPS_VERSION "\(.*\)"/\1/p' "$SRC/src/version.h")
@@ -194,7 +197,7 @@ KPREFIX=$KROOT/usr
 KLIB=$KPREFIX/lib/$ARCH_TRIPLET
 KOKKOS_DIR=$KLIB/cmake/Kokkos
 KOKKOS_INCLUDE=$KPREFIX/include/kokkos
-if [ ! -f "$KROOT/.fixed" ]; then
+if [ "$(cat "$KROOT/.fixed" 2>/dev/null)" != "$KOKKOS_DEB_VERSION" ]; then
   say "unpacking Kokkos into $KROOT and fixing its CMake package"
   rm -rf "$KROOT"; mkdir -p "$KROOT"
   dpkg -x "$(deb_file "libkokkos-dev=$KOKKOS_DEB_VERSION")" "$KROOT"
@@ -210,20 +213,20 @@ if [ ! -f "$KROOT/.fixed" ]; then
     f=$KPREFIX/${a#\$\{_IMPORT_PREFIX\}/}
     [ -e "$f" ] || { say "  empty archive $f"; ar rcs "$f"; }
   done
-  touch "$KROOT/.fixed"
+  echo "$KOKKOS_DEB_VERSION" > "$KROOT/.fixed"
 fi
 KOKKOS_VERSION=$(sed -n 's/^set(PACKAGE_VERSION "\(.*\)")/\1/p' "$KOKKOS_DIR/KokkosConfigVersion.cmake" | head -n1)
 [ -n "$KOKKOS_VERSION" ] || KOKKOS_VERSION=$(upstream_of "$KOKKOS_DEB_VERSION")
 
 RT=$T2/runtime
-if [ ! -f "$RT/.unpacked" ]; then
+if [ "$(cat "$RT/.unpacked" 2>/dev/null)" != "$LIBC6_DEB_VERSION $GCCRT_DEB_VERSION" ]; then
   say "unpacking sid's C/C++ runtime into $RT (not installed)"
   rm -rf "$RT"; mkdir -p "$RT"
   for p in libc6 libstdc++6 libgcc-s1 libgomp1; do
     v=$LIBC6_DEB_VERSION; [ "$p" = libc6 ] || v=$GCCRT_DEB_VERSION
     dpkg -x "$(deb_file "$p=$v")" "$RT"
   done
-  touch "$RT/.unpacked"
+  echo "$LIBC6_DEB_VERSION $GCCRT_DEB_VERSION" > "$RT/.unpacked"
 fi
 LDSO=""
 for c in "$RT/usr/lib/$ARCH_TRIPLET/ld-linux-x86-64.so.2" "$RT/lib/$ARCH_TRIPLET/ld-linux-x86-64.so.2"; do
@@ -303,15 +306,21 @@ EOF
 grep -q 'Total wall time' "$SMOKE/log.kk" || die "kokkos smoke run did not finish"
 
 # ---- out-of-tree compile flags (from the build's compile_commands.json) -------------
-cc_flags() {  # $1 = source file suffix; prints -D/-std/-f options LAMMPS used for it
-  { grep -F "\"command\"" "$BUILD/compile_commands.json" | grep -F "$1\"" | head -n1 \
-    | grep -oE '(^| )(-D[^ ]+|-std=[^ ]+|-fopenmp[^ ]*|-fPIC)' | sed 's/^ //' | sort -u | tr '\n' ' ' | sed 's/ $//'; } || true
+cmd_of() {  # the compile command LAMMPS used for the source file ending in $1
+  { grep -F '"command"' "$BUILD/compile_commands.json" | grep -F "$1\"" | head -n1; } || true
 }
-CORE_FLAGS=$(cc_flags "/src/pair_lj_cut.cpp")
-KK_FLAGS=$(cc_flags "/src/KOKKOS/pair_lj_cut_kokkos.cpp")
+opts_of() { { printf '%s\n' "$1" | tr ' ' '\n' | grep -E "$2" | sort -u | tr '\n' ' ' | sed 's/ $//'; } || true; }
+KK_CMD=$(cmd_of "/src/KOKKOS/pair_lj_cut_kokkos.cpp")
+[ -n "$KK_CMD" ] || die "no compile command for pair_lj_cut_kokkos.cpp in $BUILD/compile_commands.json"
+STD_FLAG=$(opts_of "$KK_CMD" '^-std=')
+SIZE_DEF=$(opts_of "$KK_CMD" '^-DLAMMPS_(SMALLBIG|BIGBIG|SMALLSMALL)$')
+MPI_DEFS=$(opts_of "$KK_CMD" '^-D(OMPI|MPICH)_SKIP_MPICXX$')
+KK_DEFS=$(opts_of "$KK_CMD" '^-DLMP_KOKKOS')
+OMP_FLAG=$(opts_of "$KK_CMD" '^-fopenmp')
 MPI_CFLAGS=$(mpicxx --showme:compile 2>/dev/null || true)
-INC_CORE="-I$SRC/src -I$BUILD/styles -I$BUILD"
-INC_KK="$INC_CORE -I$SRC/src/KOKKOS -I$KOKKOS_INCLUDE"
+# what an out-of-tree plugin needs (the generated style/package headers live in build/styles)
+CORE_FLAGS="$STD_FLAG -fPIC $SIZE_DEF $MPI_DEFS -I$SRC/src -I$BUILD/styles $MPI_CFLAGS"
+KK_FLAGS="$STD_FLAG -fPIC $OMP_FLAG $SIZE_DEF $KK_DEFS $MPI_DEFS -I$SRC/src -I$SRC/src/KOKKOS -I$BUILD/styles -isystem $KOKKOS_INCLUDE $MPI_CFLAGS"
 
 # ---- env file -----------------------------------------------------------------------
 q() { printf "'%s'" "${1//\'/\'\\\'\'}"; }
@@ -335,8 +344,8 @@ q() { printf "'%s'" "${1//\'/\'\\\'\'}"; }
   echo "export PALPHA_T2_LIBRARY_PATH=$(q "$RTLIBS:$KLIB:$INSTALL/lib:/usr/lib/$ARCH_TRIPLET:/lib/$ARCH_TRIPLET")"
   echo "export PALPHA_T2_MPIRUN=$(q "$MPIRUN")"
   echo "# out-of-tree (plugin) compilation: use g++ (or mpicxx) with these, plus -shared -fPIC"
-  echo "export PALPHA_T2_CXXFLAGS=$(q "$CORE_FLAGS $INC_CORE $MPI_CFLAGS")"
-  echo "export PALPHA_T2_KOKKOS_CXXFLAGS=$(q "$KK_FLAGS $INC_KK $MPI_CFLAGS")"
+  echo "export PALPHA_T2_CXXFLAGS=$(q "$CORE_FLAGS")"
+  echo "export PALPHA_T2_KOKKOS_CXXFLAGS=$(q "$KK_FLAGS")"
 } > "$T2/tier2.env.tmp"
 mv "$T2/tier2.env.tmp" "$T2/tier2.env"
 cp "$T2/tier2.env" "$ROOT_ENV"

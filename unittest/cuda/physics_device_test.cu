@@ -5,6 +5,8 @@
 
 #include "host/material_io.h"
 #include "physics/alpha_solver_kernel.h"
+#include "physics/particle_eos_kernel.h"
+#include "physics/sph_kernel.h"
 
 #include <cstdio>
 #include <cmath>

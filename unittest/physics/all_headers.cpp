@@ -4,5 +4,7 @@
 #include "physics/alpha_solver_kernel.h"
 #include "physics/palpha_kernel.h"
 #include "physics/tillotson_kernel.h"
+#include "physics/particle_eos_kernel.h"
+#include "physics/sph_kernel.h"
 
 int palpha_all_headers_compiled() { return palpha::CRUSH_STEEP; }

@@ -119,13 +119,13 @@ FixSPHPalpha::FixSPHPalpha(LAMMPS *lmp, int narg, char **arg) :
   if (layout_ != SOLID) {
     active[ALPHA] = persist[ALPHA] = 1;
     active[ALPHA_P] = persist[ALPHA_P] = 1;
-    active[ALPHA_T] = 1;
     if (layout_ == IMPLICIT) {
       active[RHO_S] = persist[RHO_S] = 1;
-      active[ALPHA_P_T] = active[RHO_S_T] = 1;
+      active[ALPHA_T] = active[ALPHA_P_T] = active[RHO_S_T] = 1;
       active[ITER] = active[RESID] = active[FLAGS] = 1;
     } else {
       active[DALPHA] = persist[DALPHA] = 1;
+      active[RHO_N] = persist[RHO_N] = active[E_N] = persist[E_N] = 1;
     }
   }
   npersist = 0;
@@ -168,7 +168,7 @@ FixSPHPalpha::~FixSPHPalpha()
 
 int FixSPHPalpha::setmask()
 {
-  return INITIAL_INTEGRATE | FINAL_INTEGRATE | END_OF_STEP | PRE_FORCE;
+  return INITIAL_INTEGRATE | FINAL_INTEGRATE | END_OF_STEP;
 }
 
 void FixSPHPalpha::post_constructor()
@@ -212,21 +212,12 @@ void FixSPHPalpha::init_atom(int i)
   for (int f = 0; f < NFIELD; ++f)
     if (active[f]) arr[f][i] = 0.0;
   arr[RHO][i] = m.eos.rho0 / a0;
-  if (active[ALPHA]) {
-    arr[ALPHA][i] = arr[ALPHA_P][i] = arr[ALPHA_T][i] = a0;
-    if (active[ALPHA_P_T]) arr[ALPHA_P_T][i] = a0;
-  }
+  if (active[ALPHA]) arr[ALPHA][i] = arr[ALPHA_P][i] = a0;
+  if (active[ALPHA_T]) arr[ALPHA_T][i] = arr[ALPHA_P_T][i] = a0;
 }
 
 /* ---------------------------------------------------------------------- */
 
-void FixSPHPalpha::setup_pre_force(int /*vflag*/)
-{
-  // the setup evaluation sees the committed state
-  refresh_custom();
-  if (layout_ == RATE)
-    for (int i = 0; i < atom->nlocal; ++i) arr[ALPHA_T][i] = arr[ALPHA][i];
-}
 
 void FixSPHPalpha::setup(int /*vflag*/)
 {
@@ -280,14 +271,17 @@ void FixSPHPalpha::initial_integrate(int /*vflag*/)
     v[i][0] += hdt * ax[i];
     v[i][1] += hdt * ay[i];
     v[i][2] += hdt * az[i];
+    if (layout_ == RATE) {
+      // the rate closure integrates alpha from the exact start state: at rest
+      // (P = 0) a start rebuilt as rho_{n+1} - dt rho' would put P at +-round-off,
+      // on either side of the elastic/tension switch of the rate
+      arr[RHO_N][i] = rho[i];
+      arr[E_N][i] = e[i];
+    }
     rho[i] += dt * drc[i];
     e[i] += dt * dec[i];
-    if (layout_ == RATE) {
-      // explicit closure: alpha at the predicted state, kept on [1, alpha_p]
-      double a = arr[ALPHA][i] + dt * arr[DALPHA][i];
-      a = a < 1.0 ? 1.0 : (a > arr[ALPHA_P][i] ? arr[ALPHA_P][i] : a);
-      arr[ALPHA_T][i] = a;
-    }
+    // (rate closure: the pair predicts alpha + dt dalpha/dt itself, so that
+    // nothing transient has to survive the atom exchange before the force)
   }
 }
 
@@ -331,8 +325,8 @@ void FixSPHPalpha::final_integrate()
       const palpha::Material &m = pair->material(type[i]);
       if (m.por.crush == palpha::CRUSH_NONE) continue;
       const palpha::AlphaRateStep s =
-          palpha::alpha_rate_step(m, arr[ALPHA][i], arr[ALPHA_P][i], rho[i] - dt * rdot,
-                                  e[i] - dt * edot, rdot, edot, dt, pair->rate_dalpha(),
+          palpha::alpha_rate_step(m, arr[ALPHA][i], arr[ALPHA_P][i], arr[RHO_N][i],
+                                  arr[E_N][i], rdot, edot, dt, pair->rate_dalpha(),
                                   pair->rate_substeps());
       const double da = s.alpha - arr[ALPHA][i];
       ramax = std::max(ramax, std::fabs(da));

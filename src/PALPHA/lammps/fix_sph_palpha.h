@@ -48,7 +48,9 @@ class FixSPHPalpha : public Fix {
     ALPHA_P,    // P  plastic distension               (d_palpha_alpha_p)
     RHO_S,      // P  implicit: matrix density of the last solve (Newton start)
     DALPHA,     // P  rate: dalpha/dt of the last step
-    ALPHA_T,    // T  trial alpha, alpha_p, rho_s of the evaluation
+    RHO_N,      // P  rate: rho, e at the start of the step (migrate with the atom
+    E_N,        //    between the predictor and the corrector)
+    ALPHA_T,    // T  implicit: trial alpha, alpha_p, rho_s of the evaluation
     ALPHA_P_T,
     RHO_S_T,
     ITER,       // T  solver iterations, |F|, flags (1 bisection, 2 not converged)
@@ -63,7 +65,6 @@ class FixSPHPalpha : public Fix {
   int setmask() override;
   void post_constructor() override;
   void init() override;
-  void setup_pre_force(int) override;
   void setup(int) override;
   void initial_integrate(int) override;
   void final_integrate() override;

@@ -111,6 +111,20 @@ int PairSPHTillotsonPalpha::layout() const
 
 void PairSPHTillotsonPalpha::settings(int narg, char **arg)
 {
+  // checked here already, so that the error points at the pair_style line
+  if (strcmp(update->unit_style, "si") != 0)
+    error->all(FLERR, "Pair style sph/tillotson/palpha requires units si, got units {}",
+               update->unit_style);
+  check_atom_style();
+  // a repeated pair_style command starts from the defaults, as in LAMMPS
+  closure_ = NEWTON;
+  tol = 1.0e-10;
+  maxiter = 20;
+  av_alpha = 1.0;
+  av_beta = 2.0;
+  av_eps = 0.1;
+  rate_step = 1.0e-3;
+  rate_maxsub = 1000;
   int iarg = 0;
   auto need = [&](int n, const char *key) {
     if (iarg + n >= narg) utils::missing_cmd_args(FLERR, std::string("pair_style sph/tillotson/palpha ") + key, error);
@@ -269,6 +283,10 @@ void PairSPHTillotsonPalpha::check_atom_style()
                "Pair style sph/tillotson/palpha requires atom_style atomic (per-type mass) or "
                "sphere (per-atom mass), got atom_style {}",
                atom->atom_style);
+}
+
+void PairSPHTillotsonPalpha::check_masses()
+{
   if (!atom->rmass_flag) {
     for (int t = 1; t <= atom->ntypes; ++t)
       if (!atom->mass_setflag[t])
@@ -282,6 +300,7 @@ void PairSPHTillotsonPalpha::init_style()
     error->all(FLERR, "Pair style sph/tillotson/palpha requires units si, got units {}",
                update->unit_style);
   check_atom_style();
+  check_masses();
   if (!have_materials)
     error->all(FLERR, "Pair style sph/tillotson/palpha: no materials, use 'pair_coeff * * FILE name_1 ... name_N'");
   auto fixes = modify->get_fix_by_style("^sph/palpha");
@@ -339,8 +358,13 @@ void PairSPHTillotsonPalpha::eos_pass()
       nbis += r.bisection;
       rmax = std::max(rmax, r.residual);
     } else if (lay == F::RATE && porous_type[t]) {
-      r = palpha::particle_eos_fixed_alpha(m, rho[i], e[i], fix->field(F::ALPHA_T)[i],
-                                           fix->field(F::ALPHA_P)[i]);
+      // explicit closure: alpha predicted to the time of the evaluation like
+      // rho and e (the setup evaluation sees the committed state), on [1, alpha_p]
+      const double ap = fix->field(F::ALPHA_P)[i];
+      double a = fix->field(F::ALPHA)[i];
+      if (!update->setupflag) a += update->dt * fix->field(F::DALPHA)[i];
+      a = a < 1.0 ? 1.0 : (a > ap ? ap : a);
+      r = palpha::particle_eos_fixed_alpha(m, rho[i], e[i], a, ap);
     } else {
       r = palpha::particle_eos_fixed_alpha(m, rho[i], e[i], 1.0, 1.0);
       if (lay == F::IMPLICIT) {

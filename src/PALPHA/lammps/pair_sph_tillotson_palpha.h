@@ -64,7 +64,11 @@ class PairSPHTillotsonPalpha : public Pair {
   double signal_dt() const { return dt_signal; }
   double rate_dalpha() const { return rate_step; }
   int rate_substeps() const { return rate_maxsub; }
-  void count_rate_failure() { stats.nfail += 1.0; }
+  void count_rate_failure()
+  {
+    stats.nfail += 1.0;
+    stats.total_fail += 1.0;
+  }
   const SolverStats &solver_stats() const { return stats; }
 
  protected:
@@ -90,6 +94,7 @@ class PairSPHTillotsonPalpha : public Pair {
   void allocate();
   void eos_pass();
   void check_atom_style();
+  void check_masses();
 };
 
 }    // namespace LAMMPS_NS

@@ -73,7 +73,8 @@ PALPHA_INLINE ParticleEos particle_eos_implicit(const Material &m, int method, d
   const AlphaSolve s = solve_alpha(m, rho, e, alpha_p, guess, method, tol, max_iter);
   ParticleEos r;
   r.P = s.P;
-  r.c = particle_sound_speed(m, s.cs2, s.alpha);
+  // a rejected state has no c^2: the floor, as for the fixed-alpha path
+  r.c = s.status == ALPHA_BAD_INPUT ? m.eos.c_min : particle_sound_speed(m, s.cs2, s.alpha);
   r.alpha = s.alpha;
   r.alpha_p = s.alpha_p;
   r.residual = s.residual;

@@ -2,8 +2,8 @@
    lammps-palpha: physics layer.
 
    SPH building blocks for solid dynamics (Libersky & Petschek 1991; Benz &
-   Asphaug 1994), one function per equation, called by the CPU pair style,
-   the Kokkos pair style and the Python bindings alike:
+   Asphaug 1994), one function per equation, called by the CPU pair style
+   (and by the Kokkos pair style of a later issue):
 
    - the M4 cubic spline kernel (Monaghan & Lattanzio 1985), support 2h,
      with its radial derivative, in 1, 2 and 3 dimensions;

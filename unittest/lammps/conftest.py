@@ -1,0 +1,109 @@
+"""LAMMPS-level tests of the plugin, the same suite for both tiers.
+
+Tier 1 (default): the PyPI wheel's ``lmp`` in this Python environment; the
+plugin is found through the ``lammps.plugins`` entry point.
+Tier 2: set PALPHA_LMP to the tier-2 ``lmp`` wrapper (tools/tier2/lmp),
+PALPHA_MPIRUN to its mpirun prefix and PALPHA_PLUGIN_DIR to the directory
+of the tier-2 palphaplugin.so (tools/run_tests.sh does this).
+"""
+
+import os
+import re
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import lammps_palpha as lp
+from lammps_palpha import compaction
+
+TIER = 2 if os.environ.get("PALPHA_LMP") else 1
+POTENTIALS = lp.potentials_dir()
+
+
+class Lammps:
+    """Runs an input text with the tier's lmp in a directory; returns (returncode, log text)."""
+
+    def __init__(self):
+        self.env = dict(os.environ)
+        self.env.setdefault("LAMMPS_POTENTIALS", POTENTIALS)
+        if TIER == 2:
+            self.env["LAMMPS_PLUGIN_PATH"] = os.environ["PALPHA_PLUGIN_DIR"]
+
+    def run(self, text, cwd, nprocs=1, name="in.test", timeout=900, args=()):
+        os.makedirs(cwd, exist_ok=True)
+        path = os.path.join(cwd, name)
+        with open(path, "w") as fh:
+            fh.write(text)
+        cmd = compaction.lmp_command(nprocs) + ["-in", name, "-nocite", "-log", "log.lammps", *args]
+        p = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=timeout, env=self.env)
+        return p.returncode, p.stdout + p.stderr
+
+
+@pytest.fixture(scope="session")
+def lammps():
+    return Lammps()
+
+
+def block_scene(closure="newton", dx=2.0e-4, n=(12, 4, 4), material="porous_aluminium",
+                file="porous.palpha", velocity=None, extra_pair="", fix_args="", boundary="f p p"):
+    """Two blocks of one material on a simple cubic lattice (type 1 and 2), no forcing."""
+    nx, ny, nz = n
+    rho_bulk = {"porous_aluminium": 2700.0 / 1.275, "aluminium": 2700.0}[material]
+    m = rho_bulk * dx ** 3
+    vel = velocity or ""
+    return f"""
+units si
+atom_style atomic
+boundary {boundary}
+atom_modify map array
+lattice sc {dx} origin 0.5 0.5 0.5
+region box block {-nx * dx} {2 * nx * dx} 0 {ny * dx} 0 {nz * dx} units box
+create_box 2 box
+region a block {-nx * dx} 0 0 {ny * dx} 0 {nz * dx} units box
+region b block 0 {nx * dx} 0 {ny * dx} 0 {nz * dx} units box
+create_atoms 1 region a
+create_atoms 2 region b
+group a type 1
+group b type 2
+mass * {m!r}
+neighbor {0.2 * dx!r} bin
+neigh_modify every 1 delay 0 check yes
+pair_style sph/tillotson/palpha porosity {closure} {extra_pair}
+pair_coeff * * {file} {material} {material}
+pair_coeff * * h {1.3 * dx!r}
+fix integrate all sph/palpha {fix_args}
+{vel}
+"""
+
+
+def read_dump(path):
+    return compaction.read_dump(path)
+
+
+def last_thermo(log, keys):
+    """Values of the last thermo line whose header contains `keys`."""
+    lines = log.splitlines()
+    header = None
+    rows = []
+    for ln in lines:
+        w = ln.split()
+        if w and w[0] == "Step":
+            header = w
+            continue
+        if header and len(w) == len(header):
+            try:
+                rows.append(dict(zip(header, map(float, w))))
+            except ValueError:
+                header = None if not re.match(r"^-?\d", w[0]) else header
+    if not rows:
+        raise ValueError("no thermo output")
+    return rows
+
+
+def pytest_sessionfinish(session, exitstatus):
+    """A skipped test counts as a failure: tools/setup.sh installs every dependency."""
+    reporter = session.config.pluginmanager.get_plugin("terminalreporter")
+    if reporter is not None and reporter.stats.get("skipped") and exitstatus == 0:
+        session.exitstatus = 1

@@ -1,0 +1,52 @@
+"""Planar compaction (DESIGN 6.2) against our Rankine-Hugoniot solver, and solver health."""
+
+import pytest
+
+from lammps_palpha import compaction
+
+
+@pytest.fixture(scope="module")
+def runs(tmp_path_factory):
+    out = {}
+    for dx in (1.0e-4, 5.0e-5):
+        d = tmp_path_factory.mktemp(f"compaction_{dx:g}")
+        out[dx] = compaction.run(str(d), dx=dx)
+    return out
+
+
+def test_default_resolution_within_one_percent(runs):
+    # the issue's acceptance band: 1 % at the default resolution dx = 0.1 mm
+    res, _, _ = runs[1.0e-4]
+    for key, err in res.errors().items():
+        assert abs(err) < 0.01, (key, err, res.verdict())
+    # the precursor carries P_e: the elastic branch is active (else it would run at c_s0)
+    assert abs(res.reference.precursor.P - 80e6) < 1e3
+
+
+def test_precursor_error_shrinks_with_resolution(runs):
+    # The precursor is smeared over a few h: its speed error is a resolution
+    # error and must shrink when dx halves (h/dx fixed). The plateau values carry
+    # the zeroth-order normalisation bias of uncorrected SPH on a compressed
+    # lattice (h/spacing changes across the shock), which does not shrink with dx
+    # at fixed h/dx; doc/lammps/validation.md reports them.
+    coarse = runs[1.0e-4][0].errors()["precursor speed"]
+    fine = runs[5.0e-5][0].errors()["precursor speed"]
+    assert abs(fine) < abs(coarse)
+
+
+def test_fine_resolution_within_one_percent(runs):
+    res, _, _ = runs[5.0e-5]
+    for key, err in res.errors().items():
+        assert abs(err) < 0.01, (key, err, res.verdict())
+
+
+def test_no_failed_solves_and_counter_matches_independent_count(runs):
+    res, _, log = runs[1.0e-4]
+    assert compaction.failed_solves(log) == 0
+    # independent count: every atom is porous and solved once per force
+    # evaluation; evaluations = steps + one setup per run command (5 runs)
+    natoms = int(__import__("re").search(r"Created (\d+) atoms", log).group(1))
+    natoms += int(__import__("re").findall(r"Created (\d+) atoms", log)[1])
+    steps = sum(int(s) for s in __import__("re").findall(r"Loop time of \S+ on \d+ procs for (\d+) steps", log))
+    total = int(float(__import__("re").search(r"solver: total solves (\S+)", log).group(1)))
+    assert total == natoms * (steps + 5)
