@@ -22,7 +22,7 @@ run ctest --test-dir build/asan -j2 --output-on-failure -E nvcc
 
 run "$VENV/bin/python" -m pytest -q -rs unittest/python
 # LAMMPS-level tests of the plugin (tier 1: the PyPI wheel's lmp, MPICH ranks)
-run "$VENV/bin/python" -m pytest -q -rs unittest/lammps
+run "$VENV/bin/python" -m pytest -q -rs unittest/lammps --ignore=unittest/lammps/test_tier2_kokkos.py
 
 # Tier 2: LAMMPS 4 Jul 2026 from Debian's source with KOKKOS + Open MPI,
 # built once (~12 min) and cached under ~/.cache/lammps-palpha; our plugin

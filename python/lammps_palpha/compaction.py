@@ -76,7 +76,7 @@ def profile(d: dict, dx: float) -> dict:
         v = d[col][t]
         return np.array([v[k == j].mean() for j in layers])
     return {"x": mean("x"), "P": mean("c_state[1]"), "alpha": mean("c_state[2]"),
-            "rho": mean("d_palpha_rho"), "vx": mean("vx"), "e": mean("d_palpha_e")}
+            "rho": mean("c_state[4]"), "vx": mean("vx"), "e": mean("c_state[5]")}
 
 
 def front(x: np.ndarray, q: np.ndarray, level: float) -> float:
@@ -169,14 +169,15 @@ def lmp_command(nprocs: int = 1) -> list[str]:
 
 
 def run(workdir: str, dx: float = 1.0e-4, closure: str = "newton", nprocs: int = 1,
-        extra_vars: dict | None = None, timeout: float = 1800) -> tuple[CompactionResult, float, str]:
+        extra_vars: dict | None = None, timeout: float = 1800,
+        lmp_args: tuple = ()) -> tuple[CompactionResult, float, str]:
     """Run the example in `workdir`; returns (result, wall seconds, log text)."""
     os.makedirs(workdir, exist_ok=True)
     for old in glob.glob(os.path.join(workdir, "profile.*.dump")):
         os.remove(old)
     script = example_script()
     cmd = lmp_command(nprocs) + ["-in", script, "-var", "dx", repr(dx), "-var", "closure", closure,
-                                 "-log", "log.lammps", "-nocite"]
+                                 "-log", "log.lammps", "-nocite", *lmp_args]
     for k, v in (extra_vars or {}).items():
         cmd += ["-var", k, str(v)]
     env = dict(os.environ)

@@ -66,3 +66,20 @@ def test_energy_second_order(runs):
         assert ie1 > 0.1 * ke0    # the collision really converted kinetic energy
     assert errs[0.3] < 2e-3, errs
     assert errs[0.15] < 0.5 * errs[0.3], errs
+
+
+def test_atom_style_sphere_equals_atomic(lammps, tmp_path):
+    # per-atom mass (sphere) and per-type mass (atomic) are the same numbers:
+    # the two Kokkos-capable atom styles must give identical trajectories
+    base = block_scene(velocity="velocity a set 300.0 0.0 0.0 units box")
+    m = base.split("mass * ")[1].split()[0]
+    sphere = base.replace("atom_style atomic", "atom_style sphere").replace(
+        f"mass * {m}", f"set group all mass {m}")
+    out = {}
+    for name, text in (("atomic", base), ("sphere", sphere)):
+        rc, log = lammps.run(text + "run 100\nwrite_dump all custom end.dump id x vx modify sort id format float %.17g\n",
+                             str(tmp_path / name))
+        assert rc == 0, log[-2000:]
+        out[name] = read_dump(os.path.join(tmp_path, name, "end.dump"))
+    for f in ("x", "vx"):
+        assert np.array_equal(out["atomic"][f], out["sphere"][f]), f

@@ -132,10 +132,13 @@ FixSPHPalpha::FixSPHPalpha(LAMMPS *lmp, int narg, char **arg) :
   for (int f = 0; f < NFIELD; ++f) npersist += persist[f];
   maxexchange = npersist;
 
-  // the state users may read and set with standard commands (set, dump
-  // custom, compute property/atom) is held in atom custom vectors
+  // The state users may read and set with standard commands (set, dump
+  // custom, compute property/atom) is held in atom custom vectors. Under
+  // KOKKOS those are Kokkos-managed views that only a Kokkos style may grow,
+  // so this CPU fix keeps them private there (the state stays reachable
+  // through compute sph/palpha/atom).
   const int visible[] = {RHO, ENERGY, ALPHA, ALPHA_P};
-  for (int k = 0; k < 4; ++k) {
+  for (int k = 0; k < 4 && !lmp->kokkos; ++k) {
     const int f = visible[k];
     if (!active[f]) continue;
     int flag, cols;
@@ -473,14 +476,18 @@ void FixSPHPalpha::unpack_restart(int nlocal, int nth)
   init_atom(nlocal);
   int k = m + 2;
   bool complete = true;
-  for (int f = 0; f < NFIELD && k < m + count; ++f) {
+  for (int f = 0; f < NFIELD; ++f) {
     if (!(bits & (1 << f))) {
-      if (persist[f]) complete = false;
+      if (persist[f]) complete = false;    // written by another closure layout
       continue;
     }
+    if (k >= m + count)
+      error->one(FLERR, "Fix sph/palpha: per-atom restart record of atom {} is truncated",
+                 atom->tag[nlocal]);
     const double val = extra[nlocal][k++];
     if (active[f]) arr[f][nlocal] = val;
   }
+  // derivatives of another layout's run are not this run's: start afresh
   if (!complete) arr[VALID][nlocal] = 0.0;
 }
 

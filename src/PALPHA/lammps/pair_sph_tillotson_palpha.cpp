@@ -54,10 +54,10 @@ std::string bcast_string(const std::string &s, MPI_Comm world, int me)
 /* ---------------------------------------------------------------------- */
 
 PairSPHTillotsonPalpha::PairSPHTillotsonPalpha(LAMMPS *lmp) :
-    Pair(lmp), closure_(NEWTON), tol(1.0e-10), maxiter(20), av_alpha(1.0), av_beta(2.0),
-    av_eps(0.1), rate_step(1.0e-3), rate_maxsub(1000), have_materials(false), hsml(nullptr),
-    porous_type(nullptr), fix(nullptr), dt_signal(palpha::P_HUGE), nwarn(0)
+    Pair(lmp), have_materials(false), hsml(nullptr), porous_type(nullptr), fix(nullptr),
+    dt_signal(palpha::P_HUGE), nwarn(0)
 {
+  set_defaults();
   restartinfo = 1;
   single_enable = 0;
   one_coeff = 0;
@@ -109,14 +109,8 @@ int PairSPHTillotsonPalpha::layout() const
      [rate_dalpha D] [rate_substeps N]
 ------------------------------------------------------------------------- */
 
-void PairSPHTillotsonPalpha::settings(int narg, char **arg)
+void PairSPHTillotsonPalpha::set_defaults()
 {
-  // checked here already, so that the error points at the pair_style line
-  if (strcmp(update->unit_style, "si") != 0)
-    error->all(FLERR, "Pair style sph/tillotson/palpha requires units si, got units {}",
-               update->unit_style);
-  check_atom_style();
-  // a repeated pair_style command starts from the defaults, as in LAMMPS
   closure_ = NEWTON;
   tol = 1.0e-10;
   maxiter = 20;
@@ -125,14 +119,39 @@ void PairSPHTillotsonPalpha::settings(int narg, char **arg)
   av_eps = 0.1;
   rate_step = 1.0e-3;
   rate_maxsub = 1000;
+}
+
+void PairSPHTillotsonPalpha::settings(int narg, char **arg)
+{
+  // checked here already, so that the error points at the pair_style line
+  if (strcmp(update->unit_style, "si") != 0)
+    error->all(FLERR, "Pair style sph/tillotson/palpha requires units si, got units {}",
+               update->unit_style);
+  check_atom_style();
+  set_defaults();    // a repeated pair_style command starts from the defaults
+
   int iarg = 0;
-  auto need = [&](int n, const char *key) {
-    if (iarg + n >= narg) utils::missing_cmd_args(FLERR, std::string("pair_style sph/tillotson/palpha ") + key, error);
+  auto need = [&](int n, const std::string &key) {
+    if (iarg + n >= narg) utils::missing_cmd_args(FLERR, "pair_style sph/tillotson/palpha " + key, error);
   };
+  // value k of keyword `key`, required to lie in [lo, hi] (`range` says so in the message)
+  auto number = [&](const std::string &key, int k, double lo, double hi, const char *range) {
+    const double v = utils::numeric(FLERR, arg[iarg + k], false, lmp);
+    if (!(v >= lo && v <= hi))
+      error->all(FLERR, "Pair style sph/tillotson/palpha: {} must be {}, got {}", key, range, arg[iarg + k]);
+    return v;
+  };
+  auto integer = [&](const std::string &key, int lo, int hi, const char *range) {
+    const int v = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+    if (v < lo || v > hi)
+      error->all(FLERR, "Pair style sph/tillotson/palpha: {} must be {}, got {}", key, range, arg[iarg + 1]);
+    return v;
+  };
+  constexpr double tiny = 1.0e-300;
   while (iarg < narg) {
     const std::string key = arg[iarg];
     if (key == "porosity") {
-      need(1, "porosity");
+      need(1, key);
       const std::string v = arg[iarg + 1];
       if (v == "newton") closure_ = NEWTON;
       else if (v == "bisection") closure_ = BISECTION;
@@ -145,49 +164,29 @@ void PairSPHTillotsonPalpha::settings(int narg, char **arg)
                    v);
       iarg += 2;
     } else if (key == "tol") {
-      need(1, "tol");
-      tol = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (!(tol >= 1.0e-15 && tol <= 1.0e-2))
-        error->all(FLERR, "Pair style sph/tillotson/palpha: tol must be in [1e-15, 1e-2], got {}",
-                   arg[iarg + 1]);
+      need(1, key);
+      tol = number(key, 1, 1.0e-15, 1.0e-2, "in [1e-15, 1e-2]");
       iarg += 2;
     } else if (key == "maxiter") {
-      need(1, "maxiter");
-      maxiter = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
-      if (maxiter < 1 || maxiter > 1000)
-        error->all(FLERR, "Pair style sph/tillotson/palpha: maxiter must be in [1, 1000], got {}",
-                   arg[iarg + 1]);
+      need(1, key);
+      maxiter = integer(key, 1, 1000, "in [1, 1000]");
       iarg += 2;
     } else if (key == "viscosity") {
-      need(2, "viscosity");
-      av_alpha = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      av_beta = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
-      if (!(av_alpha >= 0.0) || !(av_beta >= 0.0))
-        error->all(FLERR,
-                   "Pair style sph/tillotson/palpha: viscosity alpha and beta must be >= 0, got "
-                   "{} {}",
-                   arg[iarg + 1], arg[iarg + 2]);
+      need(2, key);
+      av_alpha = number("viscosity alpha", 1, 0.0, palpha::P_HUGE, ">= 0");
+      av_beta = number("viscosity beta", 2, 0.0, palpha::P_HUGE, ">= 0");
       iarg += 3;
     } else if (key == "eps") {
-      need(1, "eps");
-      av_eps = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (!(av_eps > 0.0 && av_eps < 1.0))
-        error->all(FLERR, "Pair style sph/tillotson/palpha: eps must be in (0, 1), got {}",
-                   arg[iarg + 1]);
+      need(1, key);
+      av_eps = number(key, 1, tiny, 1.0 - 1.0e-16, "in (0, 1)");
       iarg += 2;
     } else if (key == "rate_dalpha") {
-      need(1, "rate_dalpha");
-      rate_step = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (!(rate_step > 0.0 && rate_step < 1.0))
-        error->all(FLERR, "Pair style sph/tillotson/palpha: rate_dalpha must be in (0, 1), got {}",
-                   arg[iarg + 1]);
+      need(1, key);
+      rate_step = number(key, 1, tiny, 1.0 - 1.0e-16, "in (0, 1)");
       iarg += 2;
     } else if (key == "rate_substeps") {
-      need(1, "rate_substeps");
-      rate_maxsub = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
-      if (rate_maxsub < 1)
-        error->all(FLERR, "Pair style sph/tillotson/palpha: rate_substeps must be >= 1, got {}",
-                   arg[iarg + 1]);
+      need(1, key);
+      rate_maxsub = integer(key, 1, 1000000000, ">= 1");
       iarg += 2;
     } else {
       error->all(FLERR,

@@ -92,6 +92,7 @@ class PairSPHTillotsonPalpha : public Pair {
   int nwarn;
 
   void allocate();
+  void set_defaults();
   void eos_pass();
   void check_atom_style();
   void check_masses();
