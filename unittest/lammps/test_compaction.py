@@ -50,3 +50,14 @@ def test_no_failed_solves_and_counter_matches_independent_count(runs):
     steps = sum(int(s) for s in __import__("re").findall(r"Loop time of \S+ on \d+ procs for (\d+) steps", log))
     total = int(float(__import__("re").search(r"solver: total solves (\S+)", log).group(1)))
     assert total == natoms * (steps + 5)
+
+
+@pytest.mark.parametrize("closure", ["rate", "bisection"])
+def test_other_closures_within_one_percent(tmp_path, closure):
+    # same scene, same band: the explicit rate closure must compact fully
+    # behind the shock (it froze alpha ~2 % above 1 before its substeps were
+    # bounded in pressure too), and bisection must give Newton's answer
+    res, _, log = compaction.run(str(tmp_path), dx=1.0e-4, closure=closure)
+    for key, err in res.errors().items():
+        assert abs(err) < 0.01, (closure, key, err, res.verdict())
+    assert compaction.failed_solves(log) == 0

@@ -83,3 +83,23 @@ def test_atom_style_sphere_equals_atomic(lammps, tmp_path):
         out[name] = read_dump(os.path.join(tmp_path, name, "end.dump"))
     for f in ("x", "vx"):
         assert np.array_equal(out["atomic"][f], out["sphere"][f]), f
+
+
+def test_state_reachable_with_standard_commands(lammps, tmp_path):
+    # set -> the state, compute property/atom and dump custom read it, and
+    # our compute reports the same numbers
+    text = block_scene() + """
+set type 2 d_palpha_e 1.0e5
+compute pa all property/atom d_palpha_rho d_palpha_e d_palpha_alpha
+compute st all sph/palpha/atom rho e alpha
+run 10
+write_dump all custom s.dump id type c_pa[1] c_pa[2] c_pa[3] c_st[1] c_st[2] c_st[3] d_palpha_alpha_p modify sort id format float %.17g
+"""
+    rc, log = lammps.run(text, str(tmp_path))
+    assert rc == 0, log[-2000:]
+    d = read_dump(os.path.join(tmp_path, "s.dump"))
+    for k in (1, 2, 3):
+        assert np.array_equal(d[f"c_pa[{k}]"], d[f"c_st[{k}]"])
+    hot = d["type"] == 2
+    assert np.all(d["c_pa[2]"][hot] > 9.0e4) and np.all(d["c_pa[2]"][~hot] < 1.0e4)
+    assert np.all(d["d_palpha_alpha_p"] <= 1.275 + 1e-12)

@@ -19,13 +19,13 @@ def scene(closure, boundary="f p p"):
 DUMP = "write_dump all custom {name} id " + " ".join(FIELDS) + " modify sort id time yes format float %.17g\n"
 
 
-@pytest.mark.parametrize("closure", ["newton", "rate"])
-def test_ranks_agree_to_round_off(lammps, tmp_path, closure):
+@pytest.mark.parametrize("closure,newton", [("newton", "on"), ("rate", "on"), ("newton", "off")])
+def test_ranks_agree_to_round_off(lammps, tmp_path, closure, newton):
     # create_atoms numbers atoms rank by rank: atoms are matched by their
     # initial lattice site, not by ID
     res = {}
     for n in (1, 2, 4):
-        text = (scene(closure) + "write_dump all custom start.dump id x y z modify sort id format float %.17g\n"
+        text = (f"newton {newton}\n" + scene(closure) + "write_dump all custom start.dump id x y z modify sort id format float %.17g\n"
                 + "run 300\n" + DUMP.format(name="end.dump"))
         rc, log = lammps.run(text, str(tmp_path / f"np{n}"), nprocs=n)
         assert rc == 0, log[-2000:]

@@ -196,3 +196,15 @@ def test_unloading_keeps_plastic_distension(name, N, request):
     assert np.all(apr_u == ap_rate)
     assert np.all(ar_u <= apr_u)
     assert np.all(np.diff(ar_u) >= 0.0)    # elastic rate on unloading is >= 0, capped at alpha_p
+
+
+def test_rate_reaches_full_compaction_in_one_coarse_step(porous_aluminium):
+    # One path step from the rest state to the compacted shock density
+    # (2747 kg/m3, far above P_s): sized on d alpha alone, a substep near P_s,
+    # where the crush slope vanishes, would carry P past P_s and freeze alpha
+    # above 1 (by ~1e-2 before the fix). The pressure-window bound keeps the
+    # frozen excess at (alpha0 - 1)(dP/dP_window)^2 ~ 1e-5 for dalpha_max = 1e-3.
+    rho0 = 2700.0 / 1.275
+    alpha, alpha_p = lp.alpha_rate_path(porous_aluminium, [rho0, 2747.0], [0.0, 1.0e5], dalpha_max=1e-3)
+    assert alpha[-1] - 1.0 < 1e-4, alpha
+    assert alpha_p[-1] <= alpha_p[0]

@@ -384,6 +384,7 @@ PALPHA_INLINE AlphaSolve solve_alpha(const Material &m, double rho, double e, do
 struct AlphaRate {
   double alpha_dot;
   double P;
+  double P_dot;    // dP/dt along the path with this alpha_dot
   double slope;    // dalpha/dP used
   int plastic;
 };
@@ -410,10 +411,13 @@ PALPHA_INLINE AlphaRate alpha_rate(const Material &m, double alpha, double rho, 
       a.slope = sp;
       a.plastic = 1;
       a.alpha_dot = rate;
+      a.P_dot = (num0 - rate * den0) / alpha;
       return a;
     }
   }
   a.alpha_dot = a.slope * num0 / (alpha + a.slope * den0);
+  // P = P_s(alpha rho, e)/alpha:  dP/dt = (num0 - alpha_dot (P - rho dP_s/drho_s)) / alpha
+  a.P_dot = (num0 - a.alpha_dot * den0) / alpha;
   return a;
 }
 
@@ -424,11 +428,15 @@ struct AlphaRateStep {
 
 // Advance (alpha, alpha_p) over dt with rho, e varying linearly at the
 // given rates. Adaptive sub-cycling: each substep re-evaluates the rate and
-// is sized so that |d alpha| <= dalpha_max (at most max_sub substeps; the
-// last ones take what is left). Keeps 1 <= alpha <= alpha_p and alpha_p
-// non-increasing. Like any explicit scheme it lags the crush curve by
-// O(step); past P_s, where the crush slope vanishes, that lag is frozen in
-// (alpha stays at 1 + O(dalpha_max)): the implicit closure has no such error.
+// is sized so that |d alpha| <= dalpha_max and, while loading below P_s
+// with pores left, so that the pressure moves by at most the same fraction
+// of the plastic window, dP <= dalpha_max (P_s - P_e)/(alpha_pe - 1)
+// (at most max_sub substeps; the last ones take what is left). The second
+// bound matters where the crush slope vanishes at P_s: sized on d alpha
+// alone, one substep could carry P from below P_s far past it and freeze
+// alpha above 1 (in a shock, by 1-2 %). Keeps 1 <= alpha <= alpha_p and
+// alpha_p non-increasing. Like any explicit scheme it lags the crush curve
+// by O(step); the implicit closure has no such error.
 PALPHA_INLINE AlphaRateStep alpha_rate_step(const Material &m, double alpha, double alpha_p,
                                             double rho, double e, double rhodot, double edot,
                                             double dt, double dalpha_max, int max_sub)
@@ -450,8 +458,13 @@ PALPHA_INLINE AlphaRateStep alpha_rate_step(const Material &m, double alpha, dou
     const double rk = rho + rhodot * t, ek = e + edot * t;
     const AlphaRate a = alpha_rate(m, alpha, rk, ek, rhodot, edot);
     double h = dt - t;
-    if (out.substeps < max_sub - 1 && p_fabs(a.alpha_dot) * h > dalpha_max)
-      h = dalpha_max / p_fabs(a.alpha_dot);
+    if (out.substeps < max_sub - 1) {
+      if (p_fabs(a.alpha_dot) * h > dalpha_max) h = dalpha_max / p_fabs(a.alpha_dot);
+      if (alpha > 1.0 && a.P < m.por.P_s && a.P_dot > 0.0) {
+        const double dP_max = dalpha_max * (m.por.P_s - m.por.P_e) / p_max(m.por.alpha_pe - 1.0, 1.0e-12);
+        if (a.P_dot * h > dP_max) h = dP_max / a.P_dot;
+      }
+    }
     double anew = alpha + a.alpha_dot * h;
     if (anew < 1.0) anew = 1.0;
     if (anew > alpha_p) anew = alpha_p;
