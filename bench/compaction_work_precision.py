@@ -42,6 +42,7 @@ import re
 import subprocess
 import sys
 import tempfile
+import textwrap
 
 import numpy as np
 
@@ -216,38 +217,67 @@ def plot(rows: list[dict], path: str, title_note: str) -> None:
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, (a1, a2) = plt.subplots(1, 2, figsize=(12, 4.8))
+    from matplotlib.lines import Line2D
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(14, 4.8))
+    offsets = {"newton": (6, 5), "bisection": (6, -11), "rate": (-48, -12)}
     for c in CLOSURES:
         rs = sorted((r for r in rows if r["closure"] == c), key=lambda r: -r["dx"])
         t = [r["loop_s_median"] for r in rs]
         e = [100 * r["err_max_abs"] for r in rs]
         a1.plot(t, e, "-o", color=COLORS[c], label=c)
         for r, x, y in zip(rs, t, e):
-            a1.annotate(f"dx {r['dx'] * 1e3:g} mm", (x, y), textcoords="offset points", xytext=(5, 4),
+            a1.annotate(f"{r['dx'] * 1e3:g} mm", (x, y), textcoords="offset points", xytext=offsets[c],
                         fontsize=8, color=COLORS[c])
-        for q in QUANTITIES:
-            a2.plot([r["dx"] * 1e3 for r in rs], [100 * abs(r["err_" + q.replace(" ", "_")]) for r in rs],
-                    linestyle="-", marker=MARKERS[q], color=COLORS[c], alpha=0.8,
-                    label=f"{c}: {q}" if c == CLOSURES[0] or q == QUANTITIES[0] else None)
     a1.set_xscale("log")
     a1.set_yscale("log")
-    a1.set_xlabel("LAMMPS Loop time, summed over the 5 runs (s, median)")
+    a1.set_xlabel("LAMMPS Loop time, summed over the 5 runs of the example (s, median)")
     a1.set_ylabel("max |relative error| vs Rankine-Hugoniot (%)")
-    a1.set_title("planar compaction: work-precision")
+    a1.set_title("planar compaction: work-precision (labels: dx)")
     a1.grid(True, which="both", alpha=0.3)
     a1.legend(title="closure")
+    # per quantity: colour = quantity, line style = closure (bisection is drawn only where it
+    # differs from newton: both solve the same closure to the same tolerance)
+    qcol = {"shock speed": "tab:red", "precursor speed": "tab:purple", "plateau pressure": "tab:brown",
+            "plateau density": "tab:cyan"}
+    style = {"newton": "-", "bisection": ":", "rate": "--"}
+    def errs(c, q):
+        rs = sorted((r for r in rows if r["closure"] == c), key=lambda r: -r["dx"])
+        return [r["dx"] * 1e3 for r in rs], [100 * abs(r["err_" + q.replace(" ", "_")]) for r in rs]
+    for c in CLOSURES:
+        for q in QUANTITIES:
+            x, y = errs(c, q)
+            if c == "bisection" and (x, y) == errs("newton", q):
+                continue
+            a2.plot(x, y, linestyle=style[c], marker=MARKERS[q], color=qcol[q])
     a2.set_xscale("log")
     a2.set_yscale("log")
     a2.set_xlabel("particle spacing dx (mm)")
     a2.set_ylabel("|relative error| (%)")
-    a2.set_title("error per quantity (marker) and closure (colour)")
+    a2.set_title("error per quantity")
     a2.invert_xaxis()
     a2.grid(True, which="both", alpha=0.3)
-    a2.legend(fontsize=7, ncol=2)
+    h1 = [Line2D([], [], color=qcol[q], marker=MARKERS[q], linestyle="", label=q) for q in QUANTITIES]
+    h2 = [Line2D([], [], color="k", linestyle=style[c],
+                 label=c + (" (= newton where not drawn)" if c == "bisection" else "")) for c in CLOSURES]
+    a2.legend(handles=h1 + h2, fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     fig.suptitle(title_note, fontsize=8)
     fig.tight_layout()
     os.makedirs(os.path.dirname(path) or ".", exist_ok=True)
     fig.savefig(path, dpi=130)
+
+
+def read_rows(path: str) -> list[dict]:
+    """Rows of a written compaction_work_precision.csv, for --replot."""
+    out = []
+    with open(path) as f:
+        for r in csv.DictReader(f):
+            d = dict(r)
+            for k in ("dx", "loop_s_median", "loop_s_min", "wall_s_median", "ns_per_particle_step",
+                      "loop_ratio_vs_newton", "err_shock_speed", "err_precursor_speed", "err_plateau_pressure",
+                      "err_plateau_density", "err_max_abs"):
+                d[k] = float(d[k])
+            out.append(d)
+    return out
 
 
 def markdown(rows: list[dict], meta: dict) -> str:
@@ -276,6 +306,7 @@ def main(argv=None) -> int:
     ap.add_argument("--repeats", type=int, default=1, help="interleaved repeats (default 1)")
     ap.add_argument("--out", default=None, help="write csv, md and png into this directory")
     ap.add_argument("--keep", default=None, help="keep the LAMMPS work directories here")
+    ap.add_argument("--replot", action="store_true", help="only redraw the figure from the written CSV")
     args = ap.parse_args(argv)
     if args.repeats < 1:
         ap.error("--repeats must be >= 1")
@@ -285,6 +316,14 @@ def main(argv=None) -> int:
         res_dir = fig_dir = args.out
     else:
         res_dir, fig_dir = os.path.join(ROOT, "bench", "results"), os.path.join(ROOT, "doc", "figures")
+
+    if args.replot:
+        rows = read_rows(os.path.join(res_dir, "compaction_work_precision.csv"))
+        md_path = os.path.join(res_dir, "compaction_work_precision.md")
+        note = open(md_path).readline().strip() if os.path.exists(md_path) else ""
+        plot(rows, os.path.join(fig_dir, "compaction_work_precision.png"),
+             "\n".join(textwrap.wrap(note.removeprefix("Machine: "), 170)))
+        return 0
 
     plugin_before = plugin_sha256()
     print(f"planar compaction work-precision: dx {', '.join(f'{d:g}' for d in dxs)} m x closures "
@@ -305,8 +344,7 @@ def main(argv=None) -> int:
     md = markdown(rows, meta)
     with open(os.path.join(res_dir, "compaction_work_precision.md"), "w") as f:
         f.write(md)
-    note = (f"{meta['machine']['nproc']} cores {meta['machine']['cpu']}; LAMMPS {meta['lammps']}; "
-            f"1 MPI rank; median of {args.repeats} interleaved repeat(s); {meta['date']}")
+    note = "\n".join(textwrap.wrap(md.splitlines()[0].removeprefix("Machine: "), 170))
     plot(rows, os.path.join(fig_dir, "compaction_work_precision.png"), note)
     print()
     print(md)

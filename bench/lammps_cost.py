@@ -35,7 +35,7 @@ Outputs (default paths; --out DIR writes them into DIR):
     doc/figures/lammps_cost.png              ns per particle-step per variant
 
 Usage (from the repository root, with the package installed in .venv):
-    .venv/bin/python bench/lammps_cost.py                      # 3 repeats + callgrind + perf, ~6-8 min
+    .venv/bin/python bench/lammps_cost.py                      # 3 repeats + callgrind + perf, ~4-5 min
     .venv/bin/python bench/lammps_cost.py --repeats 5
     .venv/bin/python bench/lammps_cost.py --quick --out /tmp/lc   # smoke: 12^3 lattice, 40 steps
     .venv/bin/python bench/lammps_cost.py --no-callgrind --no-perf
@@ -55,6 +55,7 @@ import statistics
 import subprocess
 import sys
 import tempfile
+import textwrap
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
@@ -62,7 +63,6 @@ INPUTS = os.path.join(HERE, "lammps_cost")
 sys.path.insert(0, HERE)
 
 from compaction_work_precision import git_state, machine_info, plugin_sha256  # noqa: E402
-import lammps_palpha.compaction as cp  # noqa: E402
 
 ALPHA0 = 1.275                       # porous_aluminium
 RHO_SOLID = 2700.0
@@ -179,8 +179,8 @@ def timing(vs, geo, repeats, env, workdir, seed=27000):
 
 
 def summarise_timing(vs, raw):
-    ref_key = "taitwater (newton off)"
-    ref = {r["repeat"]: r["ns"] for r in raw if r["key"] == ref_key}
+    # taitwater with the same newton setting is the reference of each variant
+    ref = {(r["repeat"], r["key"].split("(")[1]): r["ns"] for r in raw if r["key"].startswith("taitwater")}
     none_ref = {}
     for r in raw:
         if r["key"].startswith("palpha:none"):
@@ -189,7 +189,8 @@ def summarise_timing(vs, raw):
     for v in vs:
         rs = [r for r in raw if r["key"] == v["key"]]
         ns = [r["ns"] for r in rs]
-        ratio = [r["ns"] / ref[r["repeat"]] for r in rs if r["repeat"] in ref]
+        ratio = [r["ns"] / ref[(r["repeat"], r["key"].split("(")[1])] for r in rs
+                 if (r["repeat"], r["key"].split("(")[1]) in ref]
         nref = [r["ns"] / none_ref[(r["repeat"], r["key"].split("(")[1])] for r in rs
                 if (r["repeat"], r["key"].split("(")[1]) in none_ref]
         last = rs[-1]
@@ -257,15 +258,20 @@ def callgrind(vs, geo, env, workdir):
         log = run_lmp(prefix, v, geo, workdir, env, timeout=3600)
         rec = parse_log(log)
         ir = callgrind_inclusive(out)
-        tot = ir["run"]
+        # The thermo output on the last step makes LAMMPS tally energy and virial in that one step
+        # (Pair::ev_tally per pair): a thermo-interval artefact, excluded from the "step" below.
+        tot = ir["run"] - ir["ev_tally"]
         ps = rec["natoms"] * rec["steps"]
         row = {"key": v["key"], "natoms": rec["natoms"], "steps": rec["steps"], "ave_neighs": rec["ave_neighs"],
                "ir_per_particle_step": tot / ps,
                "ir_pair_per_neigh": (ir["pair"] - ir["eos_pass"] - ir["ev_tally"]) / (ps * rec["ave_neighs"])}
         for k in CG_FUNCS:
             row["ir_" + k] = ir[k]
+        row["ir_step"] = tot
+        row["ir_eos_per_particle_step"] = ir["eos_pass"] / ps
         row["eos_share"] = ir["eos_pass"] / tot if tot else float("nan")
-        row["ev_tally_share"] = ir["ev_tally"] / tot if tot else float("nan")
+        row["eos_share_incl_ev_tally"] = ir["eos_pass"] / ir["run"] if ir["run"] else float("nan")
+        row["ev_tally_share"] = ir["ev_tally"] / ir["run"] if ir["run"] else float("nan")
         rows.append(row)
         print(f"  callgrind {v['key']:32s} {row['ir_per_particle_step']:9.0f} Ir/particle-step  "
               f"EOS pass {100 * row['eos_share']:5.1f} %  fix final_integrate {ir['fix_final'] / tot * 100:5.1f} %  "
@@ -277,7 +283,7 @@ def callgrind(vs, geo, env, workdir):
         newton_twin = base.get(r["key"].replace("palpha:rate", "palpha:newton"))
         if r["key"].startswith("palpha:rate") and newton_twin:
             extra = r["ir_fix_final"] - newton_twin["ir_fix_final"]
-            r["closure_share"] = (r["ir_eos_pass"] + extra) / r["ir_run"]
+            r["closure_share"] = (r["ir_eos_pass"] + extra) / r["ir_step"]
         elif r["key"].startswith("palpha"):
             r["closure_share"] = r["eos_share"]
     return rows
@@ -303,11 +309,12 @@ def perf_shares(datafile: str) -> dict:
                           "-g", "none"], capture_output=True, text=True).stdout
     got = {k: 0.0 for k in PERF_FUNCS}
     for line in txt.splitlines():
-        m = re.match(r"^\s*([\d.]+)%\s+([\d.]+)%\s+\[\.\]\s+(\S.*?)\s*$", line)
+        m = re.match(r"^\s*([\d.]+)%\s+([\d.]+)%\s+\[\.\]\s+(.*)$", line)
         if not m:
             continue
+        sym = re.split(r"\s{2,}", m.group(3).strip())[0]    # drop the trailing IPC columns
         for k, name in PERF_FUNCS.items():
-            if m.group(3) == name:
+            if sym == name:
                 got[k] += float(m.group(1))
     return got
 
@@ -329,7 +336,7 @@ def perf_runs(vs, geo, env, workdir, scene_dx):
         rows.append({"scene": f"lattice {geo['n']}^3", "key": v["key"], **{"pct_" + k: s[k] for k in s},
                      "eos_share": s["eos_pass"] / s["run"] if s["run"] else float("nan")})
         print(f"  perf {v['key']:32s} EOS pass {100 * rows[-1]['eos_share']:5.1f} % of Verlet::run", flush=True)
-    script = os.path.join(cp.repo_root(), cp.EXAMPLE)
+    script = os.path.join(ROOT, "examples", "planar-compaction", "in.planar-compaction")
     for clos in ("newton", "bisection", "rate"):
         wd = os.path.join(workdir, f"scene_{clos}")
         os.makedirs(wd, exist_ok=True)
@@ -376,15 +383,17 @@ def plot(rows, path, note):
     y = range(len(rows))
     ax.barh(list(y), vals, color=colors)
     for i, r in enumerate(rows):
-        ax.text(r["ns_median"], i, f" {r['ns_median']:.0f} ns ({r['ratio_vs_taitwater']:.2f}x tait)",
+        ax.text(r["ns_median"], i, f" {r['ns_median']:.0f} ns ({r['ratio_vs_taitwater']:.2f}x taitwater)",
                 va="center", fontsize=8)
     ax.set_yticks(list(y))
     ax.set_yticklabels(labels, fontsize=8)
     ax.invert_yaxis()
-    ax.set_xscale("log")
-    ax.set_xlabel("ns per particle-step (LAMMPS Loop time, median)")
-    ax.set_title(f"{rows[0]['natoms']} particles, {rows[0]['steps']} steps, "
-                 f"{rows[0]['ave_neighs']:.1f} neighbours/atom (newton off)", fontsize=9)
+    ax.set_xlim(0, 1.35 * max(vals))
+    ax.set_xlabel("ns per particle-step (LAMMPS Loop time, median)\n"
+                  "ratio: median of per-repeat ratios to taitwater with the same newton setting", fontsize=9)
+    nb = {r["newton_pair"]: r["ave_neighs"] for r in rows}
+    ax.set_title(f"{rows[0]['natoms']} particles, {rows[0]['steps']} steps; neighbours/atom "
+                 + ", ".join(f"{v:.2f} (newton {k})" for k, v in nb.items()), fontsize=9)
     fig.suptitle(note, fontsize=7)
     fig.tight_layout()
     os.makedirs(os.path.dirname(path) or ".", exist_ok=True)
@@ -396,7 +405,7 @@ def markdown(rows, cg, pf, meta):
     L = [f"Machine: {m['nproc']} cores, CPU \"{m['cpu']}\" (family {m['cpu_family']}, model {m['cpu_model']}); "
          f"LAMMPS {meta['lammps']}; plugin sha256 {meta['plugin']}; git {meta['git']}; {meta['date']}; "
          f"{meta['geo']}; {meta['repeats']} interleaved repeats.", "",
-         "| variant | newton | atoms | neighs/atom | ns/particle-step (median) | min | x taitwater | x palpha:none "
+         "| variant | newton | atoms | neighs/atom | ns/particle-step (median) | min | x taitwater (same newton) | x palpha:none "
          "| Pair % | Modify % | memory MB | bytes/atom |",
          "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"]
     for r in rows:
@@ -414,15 +423,17 @@ def markdown(rows, cg, pf, meta):
                      f"{r['P_max'] / 1e6:.0f} | {r['mean_iter_last']:.2f} | {r['solves_total']:.0f} | "
                      f"{r['failed_total']:.0f} |")
     if cg:
-        L += ["", f"callgrind ({cg[0]['natoms']} atoms, {cg[0]['steps']} steps, counts inside Verlet::run):", "",
-              "| variant | Ir/particle-step | Ir/neighbour (pair loop) | EOS pass % | closure % | solve_alpha % | "
-              "fix final_integrate % | neighbour build % | last-step ev_tally % |",
-              "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"]
+        L += ["", f"callgrind ({cg[0]['natoms']} atoms, {cg[0]['steps']} steps; instructions inside Verlet::run "
+              "without the energy/virial tally of the last (thermo) step, whose share of Verlet::run is the last "
+              "column):", "",
+              "| variant | Ir/particle-step | Ir/neighbour (pair loop) | EOS pass Ir/particle | EOS pass % | closure % | "
+              "solve_alpha % | fix final_integrate % | neighbour build % | last-step ev_tally % |",
+              "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"]
         for r in cg:
-            t = r["ir_run"]
+            t = r["ir_step"]
             cs = r.get("closure_share")
             L.append(f"| {r['key']} | {r['ir_per_particle_step']:.0f} | {r['ir_pair_per_neigh']:.0f} | "
-                     f"{100 * r['eos_share']:.1f} | {'' if cs is None else f'{100 * cs:.1f}'} | "
+                     f"{r['ir_eos_per_particle_step']:.0f} | {100 * r['eos_share']:.1f} | {'' if cs is None else f'{100 * cs:.1f}'} | "
                      f"{100 * r['ir_solve_alpha'] / t:.1f} | {100 * r['ir_fix_final'] / t:.1f} | "
                      f"{100 * r['ir_neigh'] / t:.1f} | {100 * r['ev_tally_share']:.1f} |")
     if pf:
@@ -452,12 +463,24 @@ def main(argv=None) -> int:
     ap.add_argument("--quick", action="store_true", help="smoke: 12^3 lattice, 40 steps, 1 repeat, small "
                     "callgrind, perf scene at dx 2e-4")
     ap.add_argument("--out", default=None, help="write csv, md and png into this directory")
+    ap.add_argument("--replot", action="store_true", help="only redraw the figure from the written CSV")
     args = ap.parse_args(argv)
     if args.quick:
         args.n, args.steps, args.repeats, args.cg_n, args.cg_steps, args.perf_steps = 12, 40, 1, 10, 5, 40
         args.scene_dx = 2.0e-4
     res_dir, fig_dir = ((args.out, args.out) if args.out else
                         (os.path.join(ROOT, "bench", "results"), os.path.join(ROOT, "doc", "figures")))
+
+    if args.replot:
+        with open(os.path.join(res_dir, "lammps_cost.csv")) as f:
+            rows = list(csv.DictReader(f))
+        for r in rows:
+            for k in ("ns_median", "ratio_vs_taitwater", "ave_neighs"):
+                r[k] = float(r[k])
+        md_path = os.path.join(res_dir, "lammps_cost.md")
+        note = open(md_path).readline().strip().removeprefix("Machine: ") if os.path.exists(md_path) else ""
+        plot(rows, os.path.join(fig_dir, "lammps_cost.png"), "\n".join(textwrap.wrap(note, 150)))
+        return 0
 
     binary, env = lmp_env()
     env["_LMP"] = binary
@@ -517,7 +540,7 @@ def main(argv=None) -> int:
         f.write(md)
     plot([r for r in rows if r["newton_pair"] == "off"] + [r for r in rows if r["newton_pair"] == "on"],
          os.path.join(fig_dir, "lammps_cost.png"),
-         f"{meta['machine']['nproc']} cores {meta['machine']['cpu']}; LAMMPS {meta['lammps']}; {meta['date']}")
+         "\n".join(textwrap.wrap(md.splitlines()[0].removeprefix("Machine: "), 150)))
     print()
     print(md)
     shutil.rmtree(workdir, ignore_errors=True)

@@ -52,17 +52,29 @@ TEST(SphKernel, DerivativeMatchesCentralDifference)
 
 TEST(SphKernel, ViscosityOnlyForApproachingPairs)
 {
-  const ArtificialViscosity recede = monaghan_viscosity(+1.0e-3, 1e-8, 1e-4, 5e3, 5e3, 2700, 2700, 1, 2, 0.1);
+  const double e2h2 = 0.01 * 1e-4 * 1e-4;    // eps = 0.1
+  const ArtificialViscosity recede = monaghan_viscosity(+1.0e-3, 1e-8, 1e-4, e2h2, 5e3, 5e3, 2700, 2700, 1, 2);
   EXPECT_EQ(recede.Pi, 0.0);
   const double vx = -2.0e-2, r2 = 1e-8, h = 1e-4;    // v_ij.x_ij < 0
-  const ArtificialViscosity a = monaghan_viscosity(vx, r2, h, 4e3, 6e3, 2000, 3000, 1.0, 2.0, 0.1);
+  const ArtificialViscosity a = monaghan_viscosity(vx, r2, h, e2h2, 4e3, 6e3, 2000, 3000, 1.0, 2.0);
   const double mu = h * vx / (r2 + 0.01 * h * h);
   EXPECT_DOUBLE_EQ(a.mu, mu);
   EXPECT_DOUBLE_EQ(a.Pi, (-1.0 * 5e3 * mu + 2.0 * mu * mu) / 2500.0);
   EXPECT_GT(a.Pi, 0.0);
   // symmetric in i, j (momentum conservation needs Pi_ij = Pi_ji)
-  const ArtificialViscosity b = monaghan_viscosity(vx, r2, h, 6e3, 4e3, 3000, 2000, 1.0, 2.0, 0.1);
+  const ArtificialViscosity b = monaghan_viscosity(vx, r2, h, e2h2, 6e3, 4e3, 3000, 2000, 1.0, 2.0);
   EXPECT_EQ(a.Pi, b.Pi);
   // time-step bound: h over the signal speed
-  EXPECT_DOUBLE_EQ(pair_signal_dt(h, 5e3, 0.0, 1.0, 2.0), h / (5e3 * 2.2));
+  EXPECT_DOUBLE_EQ(1.0 / signal_rate(1.0 / h, 5e3, 0.0, 1.0, 2.0), h / (5e3 * 2.2));
+  EXPECT_DOUBLE_EQ(signal_rate(1.0 / h, 5e3, -10.0, 1.0, 2.0), (5e3 * 2.2 + 24.0) / h);
+}
+
+TEST(SphKernel, PrecomputedConstantsGiveTheSameKernel)
+{
+  const CubicSpline k = cubic_spline(3, 1.3e-4);
+  for (double q : {0.0, 0.3, 1.0, 1.7, 2.0, 2.5}) {
+    const double r = q * 1.3e-4;
+    EXPECT_DOUBLE_EQ(cubic_spline_dwdr(k, r), cubic_spline_dwdr(3, r, 1.3e-4));
+    EXPECT_DOUBLE_EQ(cubic_spline_w(k, r), cubic_spline_w(3, r, 1.3e-4));
+  }
 }

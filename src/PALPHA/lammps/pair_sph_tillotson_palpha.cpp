@@ -55,7 +55,7 @@ std::string bcast_string(const std::string &s, MPI_Comm world, int me)
 
 PairSPHTillotsonPalpha::PairSPHTillotsonPalpha(LAMMPS *lmp) :
     Pair(lmp), have_materials(false), hsml(nullptr), porous_type(nullptr), fix(nullptr),
-    dt_signal(palpha::P_HUGE), nwarn(0)
+    signal_max(0.0), nwarn(0)
 {
   set_defaults();
   restartinfo = 1;
@@ -319,7 +319,15 @@ double PairSPHTillotsonPalpha::init_one(int i, int j)
       error->all(FLERR, "Pair style sph/tillotson/palpha: smoothing length h for atom types {} {} not set (pair_coeff {} {} h VALUE)", i, j, i, j);
   }
   hsml[j][i] = hsml[i][j];
-  return 2.0 * hsml[i][j];
+  const int nt = atom->ntypes + 1;
+  if (kern.size() != static_cast<size_t>(nt * nt)) {
+    kern.assign(nt * nt, palpha::CubicSpline{0.0, 0.0, 0.0});
+    eps2h2.assign(nt * nt, 0.0);
+  }
+  const double h = hsml[i][j];
+  kern[i * nt + j] = kern[j * nt + i] = palpha::cubic_spline(domain->dimension, h);
+  eps2h2[i * nt + j] = eps2h2[j * nt + i] = av_eps * av_eps * h * h;
+  return 2.0 * h;
 }
 
 /* ----------------------------------------------------------------------
@@ -334,7 +342,7 @@ void PairSPHTillotsonPalpha::eos_pass()
   double *P = fix->field(F::PRESS), *c = fix->field(F::SOUND);
   const int lay = layout();
   const int method = closure_ == BISECTION ? palpha::ALPHA_BISECTION : palpha::ALPHA_NEWTON;
-  double dtmin = palpha::P_HUGE;
+  double rate_max = 0.0;
   double nsolve = 0, isum = 0, imax = 0, nbis = 0, rmax = 0, nfail = 0;
 
   for (int i = 0; i < nlocal; ++i) {
@@ -344,7 +352,7 @@ void PairSPHTillotsonPalpha::eos_pass()
     if (lay == F::IMPLICIT && porous_type[t]) {
       double *ap = fix->field(F::ALPHA_P);
       r = palpha::particle_eos_implicit(m, method, rho[i], e[i], ap[i], fix->field(F::RHO_S)[i],
-                                        tol, maxiter);
+                                        fix->field(F::ALPHA)[i], tol, maxiter);
       fix->field(F::ALPHA_T)[i] = r.alpha;
       fix->field(F::ALPHA_P_T)[i] = r.alpha_p;
       fix->field(F::RHO_S_T)[i] = r.alpha * rho[i];
@@ -387,9 +395,9 @@ void PairSPHTillotsonPalpha::eos_pass()
     }
     P[i] = r.P;
     c[i] = r.c;
-    dtmin = std::min(dtmin, palpha::pair_signal_dt(hsml[t][t], r.c, 0.0, av_alpha, av_beta));
+    rate_max = std::max(rate_max, palpha::signal_rate(1.0 / hsml[t][t], r.c, 0.0, av_alpha, av_beta));
   }
-  dt_signal = dtmin;
+  signal_max = rate_max;
   stats.nsolve = nsolve;
   stats.iter_sum = isum;
   stats.iter_max = imax;
@@ -416,13 +424,19 @@ void PairSPHTillotsonPalpha::compute(int eflag, int vflag)
   const int *type = atom->type;
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
   const int newton_pair = force->newton_pair;
-  const int dim = domain->dimension;
   const double *rho = fix->field(F::RHO), *P = fix->field(F::PRESS), *c = fix->field(F::SOUND);
   double *drho = fix->field(F::DRHO), *de = fix->field(F::DE);
   const int nclear = newton_pair ? nall : nlocal;
   for (int i = 0; i < nclear; ++i) drho[i] = de[i] = 0.0;
 
-  double dtmin = dt_signal;
+  // per-particle and per-type-pair factors out of the pair loop
+  prho2.resize(nall);
+  for (int k = 0; k < nall; ++k) prho2[k] = P[k] / (rho[k] * rho[k]);
+  const int nt = atom->ntypes + 1;
+  // energy is zero and the global virial comes from f.r: per-pair tallies
+  // are needed only for per-atom virials or without f.r
+  const int tally = vflag_atom || cvflag_atom || (vflag_global && !vflag_fdotr);
+  double rate_max = signal_max;
   const int inum = list->inum;
   const int *ilist = list->ilist, *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
@@ -434,7 +448,7 @@ void PairSPHTillotsonPalpha::compute(int eflag, int vflag)
     const double vxi = v[i][0], vyi = v[i][1], vzi = v[i][2];
     const double mi = rmass ? rmass[i] : mass[itype];
     const double rhoi = rho[i], ci = c[i];
-    const double pri = P[i] / (rhoi * rhoi);
+    const double pri = prho2[i];
     double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0, dei = 0.0;
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
@@ -445,15 +459,16 @@ void PairSPHTillotsonPalpha::compute(int eflag, int vflag)
       const double dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2];
       const double r2 = dx * dx + dy * dy + dz * dz;
       if (r2 >= cutsq[itype][jtype] || r2 == 0.0) continue;
-      const double h = hsml[itype][jtype];
+      const int tp = itype * nt + jtype;
+      const palpha::CubicSpline &k = kern[tp];
       const double r = std::sqrt(r2);
-      const double gw = palpha::cubic_spline_dwdr(dim, r, h) / r;    // grad_i W = gw (x_i - x_j)
+      const double gw = palpha::cubic_spline_dwdr(k, r) / r;    // grad_i W = gw (x_i - x_j)
       const double vdotx = (vxi - v[j][0]) * dx + (vyi - v[j][1]) * dy + (vzi - v[j][2]) * dz;
       const double mj = rmass ? rmass[j] : mass[jtype];
-      const double rhoj = rho[j], cj = c[j];
-      const double prj = P[j] / (rhoj * rhoj);
-      const palpha::ArtificialViscosity av =
-          palpha::monaghan_viscosity(vdotx, r2, h, ci, cj, rhoi, rhoj, av_alpha, av_beta, av_eps);
+      const double cj = c[j];
+      const double prj = prho2[j];
+      const palpha::ArtificialViscosity av = palpha::monaghan_viscosity(
+          vdotx, r2, hsml[itype][jtype], eps2h2[tp], ci, cj, rhoi, rho[j], av_alpha, av_beta);
       const double fpair = -mi * mj * (pri + prj + av.Pi) * gw;
       const double cont = vdotx * gw;
       fxi += fpair * dx;
@@ -469,8 +484,8 @@ void PairSPHTillotsonPalpha::compute(int eflag, int vflag)
         de[j] += mi * (prj + 0.5 * av.Pi) * cont;
       }
       if (av.mu < 0.0)
-        dtmin = std::min(dtmin, palpha::pair_signal_dt(h, std::max(ci, cj), av.mu, av_alpha, av_beta));
-      if (evflag) ev_tally(i, j, nlocal, newton_pair, 0.0, 0.0, fpair, dx, dy, dz);
+        rate_max = std::max(rate_max, palpha::signal_rate(k.h_inv, std::max(ci, cj), av.mu, av_alpha, av_beta));
+      if (tally) ev_tally(i, j, nlocal, newton_pair, 0.0, 0.0, fpair, dx, dy, dz);
     }
     f[i][0] += fxi;
     f[i][1] += fyi;
@@ -478,7 +493,7 @@ void PairSPHTillotsonPalpha::compute(int eflag, int vflag)
     drho[i] += drhoi;
     de[i] += dei;
   }
-  dt_signal = dtmin;
+  signal_max = rate_max;
 
   if (newton_pair) comm->reverse_comm(this);
   if (vflag_fdotr) virial_fdotr_compute();

@@ -20,6 +20,7 @@ PairStyle(sph/tillotson/palpha,PairSPHTillotsonPalpha);
 #include "pair.h"
 
 #include "physics/palpha_material.h"
+#include "physics/sph_kernel.h"
 
 #include <string>
 #include <vector>
@@ -61,7 +62,7 @@ class PairSPHTillotsonPalpha : public Pair {
   const std::string &material_name(int itype) const { return names[itype]; }
   int layout() const;
   int closure() const { return closure_; }
-  double signal_dt() const { return dt_signal; }
+  double signal_dt() const { return signal_max > 0.0 ? 1.0 / signal_max : palpha::P_HUGE; }
   double rate_dalpha() const { return rate_step; }
   int rate_substeps() const { return rate_maxsub; }
   void count_rate_failure()
@@ -86,8 +87,13 @@ class PairSPHTillotsonPalpha : public Pair {
   double **hsml;    // smoothing length per type pair; cutoff 2h
   int *porous_type;
 
+  // per type pair constants of the pair loop (index itype * (ntypes+1) + jtype)
+  std::vector<palpha::CubicSpline> kern;
+  std::vector<double> eps2h2;
+  std::vector<double> prho2;    // P/rho^2 per owned and ghost atom of this evaluation
+
   FixSPHPalpha *fix;
-  double dt_signal;    // signal-velocity bound of the last evaluation (this rank)
+  double signal_max;    // largest signal rate 1/dt of the last evaluation (this rank)
   SolverStats stats;
   int nwarn;
 

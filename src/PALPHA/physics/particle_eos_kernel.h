@@ -64,12 +64,18 @@ PALPHA_INLINE ParticleEos particle_eos_fixed_alpha(const Material &m, double rho
 }
 
 // Implicit closure. rho_s_prev: matrix density alpha*rho of the particle's
-// previous solve (<= 0: none yet, start at alpha_p).
+// previous solve (<= 0: none yet, start at alpha_p); alpha_prev: its alpha.
+// A particle whose previous solve ended at alpha_p (at rest, in tension,
+// unloaded) starts there: such states mostly stay at alpha_p, where one
+// evaluation decides, while the constant-matrix-density predictor would
+// start them below alpha_p whenever the density rose a little.
 PALPHA_INLINE ParticleEos particle_eos_implicit(const Material &m, int method, double rho, double e,
-                                                double alpha_p, double rho_s_prev, double tol,
-                                                int max_iter)
+                                                double alpha_p, double rho_s_prev, double alpha_prev,
+                                                double tol, int max_iter)
 {
-  const double guess = rho_s_prev > 0.0 ? alpha_predictor(rho_s_prev, 1.0, rho, alpha_p) : alpha_p;
+  const double guess = (rho_s_prev > 0.0 && alpha_prev < alpha_p)
+      ? alpha_predictor(rho_s_prev, 1.0, rho, alpha_p)
+      : alpha_p;
   const AlphaSolve s = solve_alpha(m, rho, e, alpha_p, guess, method, tol, max_iter);
   ParticleEos r;
   r.P = s.P;

@@ -36,61 +36,81 @@ PALPHA_INLINE double cubic_spline_norm(int dim, double h)
   return 1.0 / (pi * h * h * h);
 }
 
-// W(r, h) = sigma/h^d * { 1 - 3/2 q^2 + 3/4 q^3 (q < 1); 1/4 (2 - q)^3 (1 <= q < 2); 0 },  q = r/h
-PALPHA_INLINE double cubic_spline_w(int dim, double r, double h)
+// Per type pair constants of the kernel, so that the pair loop divides
+// once per pair: 1/h and sigma_d/h^(d+1).
+struct CubicSpline {
+  double h_inv;     // 1/h
+  double sig_w;     // sigma_d / h^d      (W)
+  double sig_dw;    // sigma_d / h^(d+1)  (dW/dr)
+};
+
+PALPHA_INLINE CubicSpline cubic_spline(int dim, double h)
 {
-  const double q = r / h;
+  CubicSpline k;
+  k.h_inv = 1.0 / h;
+  k.sig_w = cubic_spline_norm(dim, h);
+  k.sig_dw = k.sig_w / h;
+  return k;
+}
+
+// W(r, h) = sigma/h^d * { 1 - 3/2 q^2 + 3/4 q^3 (q < 1); 1/4 (2 - q)^3 (1 <= q < 2); 0 },  q = r/h
+PALPHA_INLINE double cubic_spline_w(const CubicSpline &k, double r)
+{
+  const double q = r * k.h_inv;
   if (q >= 2.0) return 0.0;
-  const double s = cubic_spline_norm(dim, h);
-  if (q < 1.0) return s * (1.0 - q * q * (1.5 - 0.75 * q));
+  if (q < 1.0) return k.sig_w * (1.0 - q * q * (1.5 - 0.75 * q));
   const double t = 2.0 - q;
-  return s * 0.25 * t * t * t;
+  return k.sig_w * 0.25 * t * t * t;
 }
 
 // dW/dr; the gradient is grad_i W_ij = dW/dr (x_i - x_j)/r.
+PALPHA_INLINE double cubic_spline_dwdr(const CubicSpline &k, double r)
+{
+  const double q = r * k.h_inv;
+  if (q >= 2.0) return 0.0;
+  if (q < 1.0) return k.sig_dw * q * (-3.0 + 2.25 * q);
+  const double t = 2.0 - q;
+  return -k.sig_dw * 0.75 * t * t;
+}
+
+PALPHA_INLINE double cubic_spline_w(int dim, double r, double h) { return cubic_spline_w(cubic_spline(dim, h), r); }
 PALPHA_INLINE double cubic_spline_dwdr(int dim, double r, double h)
 {
-  const double q = r / h;
-  if (q >= 2.0) return 0.0;
-  const double s = cubic_spline_norm(dim, h) / h;
-  if (q < 1.0) return s * q * (-3.0 + 2.25 * q);
-  const double t = 2.0 - q;
-  return -s * 0.75 * t * t;
+  return cubic_spline_dwdr(cubic_spline(dim, h), r);
 }
 
 // Monaghan artificial viscosity:
 //   mu_ij = h v_ij.x_ij / (r^2 + eps^2 h^2),
 //   Pi_ij = (-a_av cbar mu + b_av mu^2) / rhobar   for v_ij.x_ij < 0, else 0.
-// eps (0.1 by convention) keeps mu finite for close pairs.
+// eps (0.1 by convention) keeps mu finite for close pairs; the caller passes
+// eps^2 h^2 (a per type pair constant).
 struct ArtificialViscosity {
   double Pi;    // Pi_ij, same units as P/rho^2
   double mu;    // mu_ij (<= 0 when the pair approaches), for the time step
 };
 
-PALPHA_INLINE ArtificialViscosity monaghan_viscosity(double vdotx, double r2, double h, double ci, double cj,
-                                                     double rhoi, double rhoj, double a_av, double b_av,
-                                                     double eps)
+PALPHA_INLINE ArtificialViscosity monaghan_viscosity(double vdotx, double r2, double h, double eps2h2,
+                                                     double ci, double cj, double rhoi, double rhoj,
+                                                     double a_av, double b_av)
 {
   ArtificialViscosity av;
   av.Pi = 0.0;
   av.mu = 0.0;
   if (vdotx >= 0.0) return av;
-  const double mu = h * vdotx / (r2 + eps * eps * h * h);
-  const double cbar = 0.5 * (ci + cj);
-  const double rhobar = 0.5 * (rhoi + rhoj);
-  av.Pi = (-a_av * cbar * mu + b_av * mu * mu) / rhobar;
+  const double mu = h * vdotx / (r2 + eps2h2);
+  av.Pi = (-a_av * 0.5 * (ci + cj) * mu + b_av * mu * mu) / (0.5 * (rhoi + rhoj));
   av.mu = mu;
   return av;
 }
 
-// Time-step bound of one pair: h over the signal velocity with the viscous
-// terms of Monaghan (1989): dt <= h / (c (1 + 1.2 a_av) + 1.2 b_av |mu|).
+// Signal rate of one pair or particle, the inverse of its time-step bound
+// with the viscous terms of Monaghan (1989):
+//   1/dt = (c (1 + 1.2 a_av) + 1.2 b_av |mu|) / h.
 // The Courant factor is applied by the caller. The relative velocity enters
 // through mu (Galilean invariant: a uniformly moving body keeps its step).
-PALPHA_INLINE double pair_signal_dt(double h, double c, double mu, double a_av, double b_av)
+PALPHA_INLINE double signal_rate(double h_inv, double c, double mu, double a_av, double b_av)
 {
-  const double s = c * (1.0 + 1.2 * a_av) + 1.2 * b_av * p_fabs(mu);
-  return s > 0.0 ? h / s : P_HUGE;
+  return (c * (1.0 + 1.2 * a_av) + 1.2 * b_av * p_fabs(mu)) * h_inv;
 }
 
 }    // namespace palpha
