@@ -208,6 +208,24 @@ PALPHA_INLINE AlphaSolve solve_alpha(const Material &m, double rho, double e, do
     return r;
   }
 
+  // Safeguarded Newton started at the top: a particle at rest, in tension or
+  // unloaded has P(alpha_p) <= 0, and then alpha_p is the root itself
+  // (alpha_c = alpha0 and alpha_el >= alpha_p for P <= 0 < P_e, so
+  // F(alpha_p) = 0): one EOS evaluation instead of a closure residual.
+  if (method == ALPHA_NEWTON && !(alpha_guess > 1.0 && alpha_guess < alpha_p)) {
+    double dPda;
+    const EosState s = porous_pressure(m, rho, e, alpha_p, dPda);
+    if (s.P <= 0.0) {
+      r.alpha = r.alpha_p = alpha_p;
+      r.P = s.P;
+      r.cs2 = s.c2;
+      r.residual = 0.0;
+      r.converged = 1;
+      r.branch = BRANCH_TENSION;
+      return r;
+    }
+  }
+
   const double eps = 4.0e-16;
   const double s_p = -elastic_slope(m.por, alpha_p);
   double lo = 1.0, hi = alpha_p;
