@@ -21,6 +21,8 @@ run cmake --build build/asan -j2
 run ctest --test-dir build/asan -j2 --output-on-failure -E nvcc
 
 run "$VENV/bin/python" -m pytest -q -rs unittest/python
+# the plugin itself under ASan + UBSan in real LAMMPS runs (tier 1)
+run bash tools/asan_lammps_smoke.sh
 # LAMMPS-level tests of the plugin (tier 1: the PyPI wheel's lmp, MPICH ranks)
 run "$VENV/bin/python" -m pytest -q -rs unittest/lammps --ignore=unittest/lammps/test_tier2_kokkos.py
 
