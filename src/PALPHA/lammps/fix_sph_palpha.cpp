@@ -191,6 +191,13 @@ void FixSPHPalpha::init()
                "uses {}: define the fix after the final pair_style",
                layout_, p->layout());
   pair = p;
+  // the e limit is relative to |e| plus a scale of the material, 1e-3 A/rho0
+  // (e = 0 at rest)
+  escale.assign(atom->ntypes + 1, 0.0);
+  for (int t = 1; t <= atom->ntypes; ++t) {
+    const palpha::Material &m = pair->material(t);
+    escale[t] = 1.0e-3 * m.eos.A / m.eos.rho0;
+  }
   if (layout_ == RATE) {
     if (!(dalpha_max > 0.0)) error->all(FLERR, "Fix sph/palpha dalpha must be > 0");
   }
@@ -365,12 +372,8 @@ double FixSPHPalpha::compute_dt()
   for (int i = 0; i < nlocal; ++i) {
     if (!(mask[i] & groupbit)) continue;
     if (drho[i] != 0.0) dt = std::min(dt, frac_rho * rho[i] / std::fabs(drho[i]));
-    if (de[i] != 0.0) {
-      // relative to |e| plus a scale of the material, 1e-3 A/rho0 (e = 0 at rest)
-      const palpha::Material &m = pair->material(type[i]);
-      const double escale = 1.0e-3 * m.eos.A / m.eos.rho0;
-      dt = std::min(dt, frac_e * (std::fabs(e[i]) + escale) / std::fabs(de[i]));
-    }
+    if (de[i] != 0.0)
+      dt = std::min(dt, frac_e * (std::fabs(e[i]) + escale[type[i]]) / std::fabs(de[i]));
   }
   if (rate_alpha_max > 0.0) dt = std::min(dt, dalpha_max / rate_alpha_max);
   if (dt_max > 0.0) dt = std::min(dt, dt_max);

@@ -20,6 +20,7 @@ FixStyle(sph/palpha,FixSPHPalpha);
 #include "fix.h"
 
 #include <string>
+#include <vector>
 
 namespace LAMMPS_NS {
 
@@ -102,6 +103,7 @@ class FixSPHPalpha : public Fix {
   double cfl, frac_rho, frac_e, dalpha_max, dt_max, dt_min;
   double dtv, dtf, dt_last;
   double rate_alpha_max;    // max |d alpha|/dt of the last step (local)
+  std::vector<double> escale;    // per type: scale of e in the e limit
 
   void refresh_custom();
   void init_atom(int i);

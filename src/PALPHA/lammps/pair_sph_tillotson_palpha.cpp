@@ -344,40 +344,43 @@ void PairSPHTillotsonPalpha::eos_pass()
   const int method = closure_ == BISECTION ? palpha::ALPHA_BISECTION : palpha::ALPHA_NEWTON;
   double rate_max = 0.0;
   double nsolve = 0, isum = 0, imax = 0, nbis = 0, rmax = 0, nfail = 0;
+  // the porosity fields exist only for their layout (nullptr otherwise)
+  auto opt = [this](int f) { return fix->has(f) ? fix->field(f) : nullptr; };
+  double *alpha = opt(F::ALPHA), *alpha_p = opt(F::ALPHA_P), *rho_s = opt(F::RHO_S);
+  double *alpha_t = opt(F::ALPHA_T), *alpha_p_t = opt(F::ALPHA_P_T), *rho_s_t = opt(F::RHO_S_T);
+  double *iter = opt(F::ITER), *resid = opt(F::RESID), *flags = opt(F::FLAGS);
+  const double *dalpha = opt(F::DALPHA);
+  const int nt = atom->ntypes + 1;
+  const double dt_pred = update->setupflag ? 0.0 : update->dt;    // setup sees the committed state
 
   for (int i = 0; i < nlocal; ++i) {
     const int t = type[i];
     const palpha::Material &m = mats[t];
     palpha::ParticleEos r;
     if (lay == F::IMPLICIT && porous_type[t]) {
-      double *ap = fix->field(F::ALPHA_P);
-      r = palpha::particle_eos_implicit(m, method, rho[i], e[i], ap[i], fix->field(F::RHO_S)[i],
-                                        fix->field(F::ALPHA)[i], tol, maxiter);
-      fix->field(F::ALPHA_T)[i] = r.alpha;
-      fix->field(F::ALPHA_P_T)[i] = r.alpha_p;
-      fix->field(F::RHO_S_T)[i] = r.alpha * rho[i];
-      fix->field(F::ITER)[i] = r.iterations;
-      fix->field(F::RESID)[i] = r.residual;
-      fix->field(F::FLAGS)[i] = r.bisection + 2 * (1 - r.converged);
+      r = palpha::particle_eos_implicit(m, method, rho[i], e[i], alpha_p[i], rho_s[i], alpha[i], tol,
+                                        maxiter);
+      alpha_t[i] = r.alpha;
+      alpha_p_t[i] = r.alpha_p;
+      rho_s_t[i] = r.alpha * rho[i];
+      iter[i] = r.iterations;
+      resid[i] = r.residual;
+      flags[i] = r.bisection + 2 * (1 - r.converged);
       nsolve += 1.0;
       isum += r.iterations;
       imax = std::max(imax, static_cast<double>(r.iterations));
       nbis += r.bisection;
       rmax = std::max(rmax, r.residual);
     } else if (lay == F::RATE && porous_type[t]) {
-      // explicit closure: alpha predicted to the time of the evaluation like
-      // rho and e (the setup evaluation sees the committed state), on [1, alpha_p]
-      const double ap = fix->field(F::ALPHA_P)[i];
-      double a = fix->field(F::ALPHA)[i];
-      if (!update->setupflag) a += update->dt * fix->field(F::DALPHA)[i];
-      a = a < 1.0 ? 1.0 : (a > ap ? ap : a);
-      r = palpha::particle_eos_fixed_alpha(m, rho[i], e[i], a, ap);
+      // explicit closure: alpha predicted to the time of the evaluation like rho and e
+      const double a = palpha::alpha_rate_predictor(alpha[i], dalpha[i], dt_pred, alpha_p[i]);
+      r = palpha::particle_eos_fixed_alpha(m, rho[i], e[i], a, alpha_p[i]);
     } else {
       r = palpha::particle_eos_fixed_alpha(m, rho[i], e[i], 1.0, 1.0);
       if (lay == F::IMPLICIT) {
-        fix->field(F::ALPHA_T)[i] = fix->field(F::ALPHA_P_T)[i] = 1.0;
-        fix->field(F::RHO_S_T)[i] = rho[i];
-        fix->field(F::ITER)[i] = fix->field(F::RESID)[i] = fix->field(F::FLAGS)[i] = 0.0;
+        alpha_t[i] = alpha_p_t[i] = 1.0;
+        rho_s_t[i] = rho[i];
+        iter[i] = resid[i] = flags[i] = 0.0;
       }
     }
     if (!r.converged) {
@@ -395,7 +398,7 @@ void PairSPHTillotsonPalpha::eos_pass()
     }
     P[i] = r.P;
     c[i] = r.c;
-    rate_max = std::max(rate_max, palpha::signal_rate(1.0 / hsml[t][t], r.c, 0.0, av_alpha, av_beta));
+    rate_max = std::max(rate_max, palpha::signal_rate(kern[t * nt + t].h_inv, r.c, 0.0, av_alpha, av_beta));
   }
   signal_max = rate_max;
   stats.nsolve = nsolve;

@@ -168,6 +168,14 @@ PALPHA_INLINE double alpha_predictor(double alpha_prev, double rho_prev, double 
   return p_min(p_max(g, 1.0), alpha_p);
 }
 
+// Explicit rate closure: alpha carried to the time of a force evaluation
+// dt after the committed state, at the last step's rate, kept on [1, alpha_p].
+PALPHA_INLINE double alpha_rate_predictor(double alpha, double alpha_dot, double dt, double alpha_p)
+{
+  const double a = alpha + dt * alpha_dot;
+  return a < 1.0 ? 1.0 : (a > alpha_p ? alpha_p : a);
+}
+
 // alpha_guess: start point of the Newton variants (the particle's alpha at
 // the previous step is a good one); outside (1, alpha_p] the start is alpha_p.
 PALPHA_INLINE AlphaSolve solve_alpha(const Material &m, double rho, double e, double alpha_p,
