@@ -9,6 +9,7 @@
 #include "physics/alpha_rate_kernel.h"
 #include "physics/alpha_solver_kernel.h"
 #include "physics/artificial_stress_kernel.h"
+#include "physics/damage_kernel.h"
 #include "physics/kernel_correction_kernel.h"
 #include "physics/particle_eos_kernel.h"
 #include "physics/sph_kernel.h"
@@ -22,7 +23,7 @@
 
 using namespace palpha;
 
-constexpr int NOUT = 62;
+constexpr int NOUT = 68;
 
 __host__ __device__ void evaluate_all(const Material &m, double rho, double e, double *o)
 {
@@ -120,6 +121,19 @@ __host__ __device__ void evaluate_all(const Material &m, double rho, double e, d
   double Lc[9];
   corrected_gradient(Av, C, 1.0 / rho, Lc);
   o[60] = Lc[2]; o[61] = balsara_factor(L, pi.c, 1.0e4);
+  // damage: flaws keyed by a tag derived from the state, growth, effects
+  double fl[4];
+  const WeibullParams wp{1.0e29, 9.0};
+  weibull_flaws(wp, 1e-9 * (1.0 + 1e-4 * e), 20261215ULL, static_cast<unsigned long long>(rho), 4, fl);
+  o[62] = fl[0] + fl[3];
+  const double E = youngs_modulus(m.eos.A, 2.6e10);
+  const double eps_t = local_tensile_strain(max_principal_stress(-1e7, S), 0.2, E);
+  const int na = active_flaws(fl, 4, 0, eps_t * 1e3);
+  o[63] = eps_t + na;
+  o[64] = damage_step_cbrt(0.1, na, 4, CRACK_SPEED_FACTOR * pi.c, 1.3e-4, 1e-9);
+  o[65] = total_damage(0.3, porous_damage(1.2, m.por.alpha0 > 1.0 ? m.por.alpha0 : 1.275));
+  o[66] = damaged_pressure(-1e7 * (1.0 + e * 1e-9), 0.4);
+  o[67] = damaged_deviator_factor(m.str.yield, 0.25) + flaw_uniform(7ULL, 11ULL, 3ULL);
 }
 
 __global__ void kernel(Material m, const double *rho, const double *e, double *out, int n)

@@ -5,6 +5,7 @@
 #include "host/material_io.h"
 #include "physics/alpha_rate_kernel.h"
 #include "physics/artificial_stress_kernel.h"
+#include "physics/damage_kernel.h"
 #include "physics/kernel_correction_kernel.h"
 #include "physics/alpha_solver_kernel.h"
 #include "physics/palpha_kernel.h"

@@ -1,0 +1,241 @@
+// SPDX-License-Identifier: GPL-2.0-only
+// SPDX-FileCopyrightText: 2026 lammps-palpha developers
+// Damage functions (damage_kernel.h) against independent references:
+// - flaw statistics against the Weibull law they must sample: the lowest
+//   threshold of a particle has the CDF 1 - exp(-k V eps^m) (Kolmogorov-
+//   Smirnov), the l-th has k V eps_l^m ~ Gamma(l, 1) (its mean), and the
+//   number below eps over N particles is Poisson with mean N k V eps^m;
+// - the growth law integrated by steps against its exact event-driven
+//   solution under a constant strain rate (piecewise linear between flaw
+//   activations, held at the cap);
+// - the effects written out, and their limits (full damage carries no tension).
+#include "physics/damage_kernel.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+using namespace palpha;
+
+namespace {
+
+constexpr unsigned long long SEED = 20261215ULL;
+const WeibullParams BASALT_LIKE{1.0e29, 9.0};    // the order of Benz & Asphaug (1999) basalt
+constexpr double VOL = 1.0e-9;                    // 1 mm^3
+constexpr int NFLAW = 16;
+
+std::vector<double> flaws_of(unsigned long long tag, double V = VOL, unsigned long long seed = SEED)
+{
+  std::vector<double> e(NFLAW);
+  EXPECT_EQ(weibull_flaws(BASALT_LIKE, V, seed, tag, NFLAW, e.data()), NFLAW);
+  return e;
+}
+
+}    // namespace
+
+TEST(DamageFlaws, UniformIsInTheOpenClosedUnitInterval)
+{
+  double lo = 1.0, hi = 0.0;
+  for (unsigned long long t = 1; t <= 200000; ++t) {
+    const double u = flaw_uniform(SEED, t, 0);
+    lo = std::min(lo, u);
+    hi = std::max(hi, u);
+  }
+  EXPECT_GT(lo, 0.0);
+  EXPECT_LE(hi, 1.0);
+  // 2e5 draws: the extremes lie within ~1e-4 of the ends (probability of
+  // failing by chance ~ exp(-20))
+  EXPECT_LT(lo, 1.0e-4);
+  EXPECT_GT(hi, 1.0 - 1.0e-4);
+}
+
+TEST(DamageFlaws, LowestThresholdFollowsWeibullKS)
+{
+  // Kolmogorov-Smirnov against F(eps) = 1 - exp(-k V eps^m); critical value
+  // at the 0.1 % level 1.949/sqrt(N) (asymptotic Kolmogorov distribution).
+  const int N = 20000;
+  std::vector<double> e1(N);
+  for (int i = 0; i < N; ++i) e1[i] = flaws_of(static_cast<unsigned long long>(i + 1))[0];
+  std::sort(e1.begin(), e1.end());
+  double dmax = 0.0;
+  for (int i = 0; i < N; ++i) {
+    const double F = 1.0 - std::exp(-BASALT_LIKE.k * VOL * std::pow(e1[i], BASALT_LIKE.m));
+    dmax = std::max({dmax, std::fabs(F - double(i) / N), std::fabs(F - double(i + 1) / N)});
+  }
+  EXPECT_LT(dmax, 1.949 / std::sqrt(double(N))) << "KS statistic " << dmax;
+}
+
+TEST(DamageFlaws, HigherThresholdsAreGammaArrivalTimes)
+{
+  // u_l = k V eps_l^m is the l-th arrival of a unit-rate Poisson process:
+  // Gamma(l, 1), mean l, variance l; the mean over N particles within 4 sigma.
+  const int N = 20000;
+  std::vector<double> mean(NFLAW, 0.0);
+  for (int i = 0; i < N; ++i) {
+    const std::vector<double> e = flaws_of(static_cast<unsigned long long>(i + 1));
+    for (int l = 0; l < NFLAW; ++l) {
+      mean[l] += BASALT_LIKE.k * VOL * std::pow(e[l], BASALT_LIKE.m) / N;
+      if (l > 0) {
+        ASSERT_GT(e[l], e[l - 1]);    // ascending
+      }
+    }
+  }
+  for (int l = 0; l < NFLAW; ++l) EXPECT_NEAR(mean[l], l + 1.0, 4.0 * std::sqrt((l + 1.0) / N)) << "flaw " << l;
+}
+
+TEST(DamageFlaws, CountBelowStrainMatchesKVepsM)
+{
+  // over N particles the flaws below eps are Poisson(N k V eps^m) while
+  // k V eps^m << NFLAW (the truncation at 16 flaws changes the mean by
+  // < 1e-7 of it at lambda = 5): within 4 standard deviations
+  const int N = 20000;
+  std::vector<std::vector<double>> all(N);
+  for (int i = 0; i < N; ++i) all[i] = flaws_of(static_cast<unsigned long long>(i + 1));
+  for (double lambda : {0.01, 0.3, 2.0, 5.0}) {
+    const double eps = std::pow(lambda / (BASALT_LIKE.k * VOL), 1.0 / BASALT_LIKE.m);
+    double count = 0.0;
+    for (const auto &e : all) count += active_flaws(e.data(), NFLAW, 0, eps);
+    const double expect = N * lambda;
+    EXPECT_NEAR(count, expect, 4.0 * std::sqrt(expect)) << "lambda " << lambda;
+  }
+}
+
+TEST(DamageFlaws, DeterministicPerTagAndIndependentOfOrder)
+{
+  // a pure function of (seed, tag): the same flaws whatever the order of
+  // evaluation (the MPI decomposition only changes that order)
+  std::vector<std::vector<double>> fwd, rev;
+  for (unsigned long long t = 1; t <= 100; ++t) fwd.push_back(flaws_of(t));
+  for (unsigned long long t = 100; t >= 1; --t) rev.push_back(flaws_of(t));
+  for (int i = 0; i < 100; ++i)
+    for (int l = 0; l < NFLAW; ++l) EXPECT_EQ(fwd[i][l], rev[99 - i][l]);
+  // another seed gives other flaws
+  int same = 0;
+  for (unsigned long long t = 1; t <= 100; ++t) same += flaws_of(t, VOL, SEED + 1)[0] == flaws_of(t)[0];
+  EXPECT_EQ(same, 0);
+}
+
+TEST(DamageFlaws, NeighbouringTagsAreUncorrelated)
+{
+  // Pearson correlation of u_1 between tags t and t + 1 (and t + 1000):
+  // |r| < 4/sqrt(N) for independent draws
+  const int N = 20000;
+  for (unsigned long long lag : {1ULL, 1000ULL}) {
+    double sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0;
+    for (int i = 1; i <= N; ++i) {
+      const double x = -std::log(flaw_uniform(SEED, i, 0)), y = -std::log(flaw_uniform(SEED, i + lag, 0));
+      sx += x; sy += y; sxx += x * x; syy += y * y; sxy += x * y;
+    }
+    const double cov = sxy / N - sx * sy / N / N;
+    const double r = cov / std::sqrt((sxx / N - sx * sx / N / N) * (syy / N - sy * sy / N / N));
+    EXPECT_LT(std::fabs(r), 4.0 / std::sqrt(double(N))) << "lag " << lag;
+  }
+}
+
+TEST(DamageFlaws, VolumeScalingIsExact)
+{
+  // the same tag in 8 times the volume: every threshold smaller by 8^{1/m}
+  const std::vector<double> a = flaws_of(7), b = flaws_of(7, 8.0 * VOL);
+  for (int l = 0; l < NFLAW; ++l) EXPECT_NEAR(b[l], a[l] * std::pow(8.0, -1.0 / BASALT_LIKE.m), 1e-14 * a[l]);
+}
+
+TEST(DamageFlaws, InvalidInputGivesNoFlaws)
+{
+  double e[4];
+  EXPECT_EQ(weibull_flaws({0.0, 9.0}, VOL, SEED, 1, 4, e), 0);
+  EXPECT_EQ(weibull_flaws({1e29, 0.0}, VOL, SEED, 1, 4, e), 0);
+  EXPECT_EQ(weibull_flaws(BASALT_LIKE, 0.0, SEED, 1, 4, e), 0);
+  EXPECT_EQ(weibull_flaws(BASALT_LIKE, std::nan(""), SEED, 1, 4, e), 0);
+  EXPECT_EQ(weibull_flaws(BASALT_LIKE, VOL, SEED, 1, 0, e), 0);
+}
+
+TEST(DamageFlaws, ActiveCountIsMonotone)
+{
+  const double e[4] = {1e-4, 2e-4, 3e-4, 4e-4};
+  EXPECT_EQ(active_flaws(e, 4, 0, 0.5e-4), 0);
+  EXPECT_EQ(active_flaws(e, 4, 0, 2e-4), 2);    // a threshold reached exactly activates
+  EXPECT_EQ(active_flaws(e, 4, 3, 0.0), 3);     // no deactivation when the strain drops
+  EXPECT_EQ(active_flaws(e, 4, 0, 1.0), 4);
+  EXPECT_EQ(active_flaws(e, 4, 0, std::nan("")), 0);
+}
+
+TEST(DamageGrowth, StepsMatchExactSolutionUnderConstantStrainRate)
+{
+  // One particle's 16 flaws, strain eps(t) = rate t. Exact solution of
+  // d(D^{1/3})/dt = n(t) c_g/R_s, D^{1/3} <= (n/16)^{1/3}: between the
+  // activation times t_l = eps_l/rate it grows linearly and stops at the cap.
+  const std::vector<double> e = flaws_of(42);
+  const double cg_over_rs = 1.0;                // 1/s: time in units of R_s/c_g
+  const double rate = e[NFLAW - 1] / 1.0;       // the last flaw activates at t = 1 s
+  const double t_end = 1.5;
+  auto exact = [&](double t) {
+    double y = 0.0, tp = 0.0;
+    int n = 0;
+    while (true) {
+      const double tn = n < NFLAW ? e[n] / rate : t_end * 2.0;
+      const double stop = std::min(t, tn);
+      if (stop > tp) y = std::min(damage_cap_cbrt(n, NFLAW), y + n * cg_over_rs * (stop - tp));
+      tp = stop;
+      if (t <= tn) return y;
+      ++n;
+    }
+  };
+  // the steps take n_act at the start of each step, so an activation is late
+  // by at most dt: |error| <= 16 (c_g/R_s) dt = 8e-7 with dt = 5e-8 s
+  const double dt = 5.0e-8;
+  const long nsteps = static_cast<long>(t_end / dt + 0.5);
+  double y = 0.0, worst = 0.0;
+  int n = 0;
+  for (long k = 0; k < nsteps; ++k) {
+    n = active_flaws(e.data(), NFLAW, n, rate * (static_cast<double>(k) * dt));
+    y = damage_step_cbrt(y, n, NFLAW, cg_over_rs, 1.0, dt);
+    if ((k + 1) % 100000 == 0) worst = std::max(worst, std::fabs(y - exact(static_cast<double>(k + 1) * dt)));
+  }
+  EXPECT_LT(worst, 1.0e-6);
+  EXPECT_DOUBLE_EQ(y, 1.0);    // all flaws active, held at the cap
+}
+
+TEST(DamageGrowth, CapAndMonotonicity)
+{
+  EXPECT_EQ(damage_cap_cbrt(0, 16), 0.0);
+  EXPECT_NEAR(damage_cap_cbrt(2, 16), 0.5, 1e-15);    // (1/8)^{1/3}
+  EXPECT_EQ(damage_cap_cbrt(16, 16), 1.0);
+  EXPECT_EQ(damage_cap_cbrt(20, 16), 1.0);
+  // no growth without active flaws; never beyond the cap; never backwards
+  EXPECT_EQ(damage_step_cbrt(0.3, 0, 16, 2000.0, 1e-4, 1e-6), 0.3);
+  EXPECT_NEAR(damage_step_cbrt(0.0, 2, 16, 2000.0, 1e-4, 1e-9), 2 * 2000.0 / 1e-4 * 1e-9, 1e-15);
+  EXPECT_NEAR(damage_step_cbrt(0.0, 2, 16, 2000.0, 1e-4, 1.0), 0.5, 1e-15);
+  EXPECT_EQ(damage_step_cbrt(0.7, 2, 16, 2000.0, 1e-4, 1.0), 0.7);    // above a (restarted) cap: kept
+  EXPECT_EQ(damage_rate_cbrt(3, 2000.0, 0.0), 0.0);
+}
+
+TEST(DamageEffects, WrittenOut)
+{
+  // E = 9 K mu/(3 K + mu), checked through E = 2 mu (1 + nu), nu = (3K - 2mu)/(2(3K + mu))
+  const double K = 7.52e10, mu = 2.6e10;
+  const double nu = (3 * K - 2 * mu) / (2 * (3 * K + mu));
+  EXPECT_NEAR(youngs_modulus(K, mu), 2 * mu * (1 + nu), 1e-6 * mu);
+  EXPECT_DOUBLE_EQ(youngs_modulus(K, 0.0), 3 * K);
+  // local strain sigma_1/((1 - D) E)
+  EXPECT_DOUBLE_EQ(local_tensile_strain(1e7, 0.5, 1e10), 2e-3);
+  EXPECT_EQ(local_tensile_strain(-1e7, 0.0, 1e10), 0.0);
+  EXPECT_EQ(local_tensile_strain(1e7, 1.0, 1e10), 0.0);    // fully damaged: no strain, no NaN
+  EXPECT_EQ(local_tensile_strain(std::nan(""), 0.0, 1e10), 0.0);
+  // porous damage and the sum
+  EXPECT_EQ(porous_damage(3.6, 3.6), 0.0);
+  EXPECT_DOUBLE_EQ(porous_damage(2.3, 3.6), 0.5);
+  EXPECT_EQ(porous_damage(1.0, 3.6), 1.0);
+  EXPECT_EQ(porous_damage(4.0, 3.6), 0.0);    // clamped (alpha_p above alpha0 cannot occur)
+  EXPECT_EQ(porous_damage(1.0, 1.0), 0.0);    // no porosity, no porous damage
+  EXPECT_DOUBLE_EQ(total_damage(0.3, 0.4), 0.7);
+  EXPECT_EQ(total_damage(0.8, 0.4), 1.0);
+  // tension carried by the intact fraction; compression untouched
+  EXPECT_DOUBLE_EQ(damaged_pressure(-1e8, 0.25), -0.75e8);
+  EXPECT_EQ(damaged_pressure(2e9, 1.0), 2e9);
+  EXPECT_EQ(damaged_pressure(-1e8, 1.0), 0.0);
+  YieldParams vm{YIELD_VON_MISES, 1e8, 0, 0, 0, 0, 0}, col{YIELD_COLLINS, 1e7, 2.5e9, 0, 1.2, 0.6, 0};
+  EXPECT_DOUBLE_EQ(damaged_deviator_factor(vm, 0.3), 0.7);
+  EXPECT_EQ(damaged_deviator_factor(col, 0.3), 1.0);
+}
