@@ -15,8 +15,10 @@
 set(PALPHA_PLUGIN_SOURCES
   ${PROJECT_SOURCE_DIR}/src/PALPHA/lammps/pair_sph_tillotson_palpha.cpp
   ${PROJECT_SOURCE_DIR}/src/PALPHA/lammps/fix_sph_palpha.cpp
+  ${PROJECT_SOURCE_DIR}/src/PALPHA/lammps/fix_sph_damage.cpp
   ${PROJECT_SOURCE_DIR}/src/PALPHA/lammps/compute_sph_palpha_atom.cpp
   ${PROJECT_SOURCE_DIR}/src/PALPHA/lammps/compute_sph_palpha_solver.cpp
+  ${PROJECT_SOURCE_DIR}/src/PALPHA/lammps/compute_sph_fragments.cpp
   ${PROJECT_SOURCE_DIR}/src/PALPHA/plugin/palpha_plugin.cpp)
 
 function(_palpha_month_number name out)

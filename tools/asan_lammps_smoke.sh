@@ -89,4 +89,52 @@ thermo 50
 run 200
 IN
 check "strength-2ranks" "$VENV/bin/mpiexec" -n 2 "$LMP" -in in.strength -log none -nocite
+# damage and fragments: a stretched basalt bar with Weibull flaws breaks, on 2
+# ranks, through a restart (the per-atom flaw records) and the fragment search
+"$PY" - "$ROOT/potentials" <<'PY'
+import sys
+t = open(f"{sys.argv[1]}/solids.palpha").read()
+i = t.index("material basalt\n")
+blk = t[i:t.index("\nend", i)].replace("material basalt", "material basalt_d")
+open("damage.palpha", "w").write("# DATE: 2026-12-15 UNITS: si CONTRIBUTOR: asan smoke CITATION: none\n" + blk
+    + "\n  shear_modulus 2.27e10\n  yield von_mises\n  Y0 3.5e9\n  weibull_k 1e29\n  weibull_m 9\nend\n")
+PY
+cat > in.damage <<IN
+units si
+atom_style atomic
+boundary f p p
+atom_modify map array
+lattice sc 1e-4 origin 0.5 0.5 0.5
+region box block -80 80 0 4 0 4
+region body block -60 60 0 4 0 4
+create_box 1 box
+create_atoms 1 region body
+mass 1 2.7e-9
+neighbor 4.0e-5 bin
+pair_style sph/tillotson/palpha porosity none
+pair_coeff * * damage.palpha basalt_d
+pair_coeff * * h 1.3e-4
+fix integrate all sph/palpha
+fix dmg all sph/damage seed 5 dlimit 0.3
+velocity all ramp vx -150 150 x -0.006 0.006 units box
+compute frag all sph/fragments
+compute st all sph/palpha/atom damage pressure
+thermo_style custom step f_dmg[1] f_dmg[3] c_frag[1] c_frag[3]
+thermo 100
+run 300
+write_restart dmg.restart
+IN
+check "damage-2ranks" "$VENV/bin/mpiexec" -n 2 "$LMP" -in in.damage -log none -nocite
+cat > in.damage2 <<IN
+units si
+read_restart dmg.restart
+neighbor 4.0e-5 bin
+fix integrate all sph/palpha
+fix dmg all sph/damage seed 5
+compute frag all sph/fragments
+thermo_style custom step f_dmg[1] c_frag[1]
+dump t all local 100 frag.dump c_frag[1] c_frag[2] c_frag[3]
+run 100
+IN
+check "damage-restart" "$VENV/bin/mpiexec" -n 2 "$LMP" -in in.damage2 -log none -nocite
 echo "asan smoke: all passed"

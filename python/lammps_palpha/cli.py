@@ -12,6 +12,11 @@
         shock states behind a piston: precursor and compaction shock (porous),
         single shock (crush none)
     lammps-palpha plots FILE NAME --out DIR [--piston U]   write isotherm, crush and Hugoniot PNGs
+    lammps-palpha fragments DUMP --h H --mass M [--damage COL] [--link F] [--threshold D]
+                            [--frame K] [--top N] [--plot PNG]
+        fragment catalogue of one frame of a LAMMPS text dump (columns by name: id, x, y, z,
+        optional vx vy vz and the damage column), the largest-remnant fraction, and the
+        cumulative mass distribution N(>m) as a log-log plot (lammps_palpha.fragments)
 
 Errors print "lammps-palpha: error: ..." and exit with status 2. When the
 reader of the output goes away (`lammps-palpha eos ... | head`), the command
@@ -147,6 +152,39 @@ def _closed_stdout() -> int:
     return EXIT_CLOSED_STDOUT
 
 
+def cmd_fragments(args):
+    from . import dump, fragments
+    frames = dump.read(args.dump)
+    if not frames:
+        raise ValueError(f"{args.dump}: no frames")
+    try:
+        fr = frames[args.frame]
+    except IndexError:
+        raise ValueError(f"--frame {args.frame}: the dump has {len(frames)} frames") from None
+    if not args.h > 0:
+        raise ValueError(f"--h must be > 0, got {args.h}")
+    try:
+        mass = float(args.mass)
+    except ValueError:
+        mass = args.mass    # a column name
+    try:
+        cat = fragments.catalogue_from_frame(fr, h=args.h, mass=mass, damage=args.damage, link=args.link,
+                                             threshold=args.threshold)
+    except dump.MissingColumn as err:
+        raise ValueError(str(err)) from None
+    print(f"# step {fr.step}: {cat.n} fragments, largest {cat.largest_fraction:.6g} of the mass "
+          f"{cat.total_mass:.6g}")
+    print(f"{'id':>10} {'atoms':>8} {'mass':>14} {'m/M':>10} {'x':>12} {'y':>12} {'z':>12} {'|v|':>10}")
+    for k in range(min(cat.n, args.top)):
+        c, vv = cat.com[k], np.linalg.norm(cat.velocity[k])
+        print(f"{cat.ids[k]:10d} {cat.count[k]:8d} {cat.mass[k]:14.6g} {cat.mass[k] / cat.total_mass:10.4g} "
+              f"{c[0]:12.5g} {c[1]:12.5g} {c[2]:12.5g} {vv:10.4g}")
+    if args.plot:
+        fragments.plot_cdf({os.path.basename(args.dump): cat}, args.plot)
+        print(f"# wrote {args.plot}")
+    return 0
+
+
 def _parser():
     p = argparse.ArgumentParser(prog="lammps-palpha", description=__doc__.splitlines()[0])
     sub = p.add_subparsers(dest="cmd", required=True)
@@ -169,6 +207,17 @@ def _parser():
             s.add_argument("--out", required=True, help="output directory")
             s.add_argument("--piston", type=float, default=None, help="mark this piston speed on the Hugoniot")
         s.set_defaults(fn=fn)
+    s = sub.add_parser("fragments", help="fragment catalogue and mass distribution of a dump frame")
+    s.add_argument("dump", help="LAMMPS text dump with columns id x y z (vx vy vz, damage optional)")
+    s.add_argument("--h", type=float, required=True, help="smoothing length (m); link distance = link * h")
+    s.add_argument("--mass", required=True, help="particle mass (a number) or the name of a mass column")
+    s.add_argument("--damage", default=None, help="name of the damage column (e.g. f_dmg[1]); none: all intact")
+    s.add_argument("--link", type=float, default=1.0, help="link distance in units of h (default 1)")
+    s.add_argument("--threshold", type=float, default=1.0, help="damage at which atoms stop linking (default 1)")
+    s.add_argument("--frame", type=int, default=-1, help="frame index (default -1, the last)")
+    s.add_argument("--top", type=int, default=10, help="rows of the table to print (default 10)")
+    s.add_argument("--plot", default=None, help="write the log-log N(>m) plot to this PNG")
+    s.set_defaults(fn=cmd_fragments)
     return p
 
 

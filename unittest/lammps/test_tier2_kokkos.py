@@ -72,3 +72,23 @@ def test_accuracy_options_with_kokkos_suffix(lammps, tmp_path):
     assert a.shape == b.shape
     # fix print writes 15 significant digits of the same host arithmetic
     np.testing.assert_allclose(a, b, rtol=1e-12, atol=0.0)
+
+
+def test_damage_and_fragments_with_kokkos_suffix(lammps, tmp_path):
+    # the spall example (fix sph/damage, compute sph/fragments) runs unchanged
+    # with -sf kk on 2 ranks and breaks the target the same way
+    import shutil
+    ex = os.path.join(os.path.dirname(__file__), "..", "..", "examples", "spall-plate")
+    out = {}
+    for label, args in (("plain", ()), ("kk", ("-k", "on", "t", "1", "-sf", "kk"))):
+        d = str(tmp_path / label)
+        shutil.copytree(ex, d, ignore=shutil.ignore_patterns("log.*", "*.dump"))
+        rc, log = lammps.run(open(os.path.join(d, "in.spall")).read(), d, nprocs=2, args=args)
+        assert rc == 0, log[-3000:]
+        out[label] = compaction.read_dump(os.path.join(d, "spall.end.dump"))
+    a, b = out["plain"], out["kk"]
+    assert a["step"] == b["step"]
+    for col in ("x", "vx", "f_dmg[1]"):
+        # the dumps print 10 digits; the same host code on the same decomposition
+        np.testing.assert_allclose(a[col], b[col], rtol=1e-8, atol=1e-8 * np.max(np.abs(a[col])), err_msg=col)
+    assert np.sum(a["f_dmg[1]"] >= 1.0) > 50

@@ -214,6 +214,45 @@ TEST(MaterialIO, StrengthKeysParseAndRoundTrip)
   EXPECT_EQ(a.str.mu, 0.0);
 }
 
+TEST(MaterialIO, WeibullKeysParseRoundTripAndPair)
+{
+  const std::vector<io::KeyValue> base = {
+      {"rho0", "2700", 1}, {"A", "2.67e10", 2}, {"B", "2.67e10", 3}, {"E0", "4.87e8", 4}, {"E_iv", "4.72e6", 5},
+      {"E_cv", "1.82e7", 6}, {"a", "0.5", 7},   {"b", "1.5", 8},     {"alpha", "5", 9},   {"beta", "5", 10},
+      {"crush", "none", 11}};
+  Material a;
+  ASSERT_EQ(io::material_from_pairs(base, "w", "", 0, a), "");
+  EXPECT_EQ(a.weibull.k, 0.0);    // no flaws unless given
+  std::vector<io::KeyValue> w = base;
+  w.push_back({"weibull_k", "4e29", 12});
+  w.push_back({"weibull_m", "9", 13});
+  ASSERT_EQ(io::material_from_pairs(w, "w", "", 0, a), "");
+  EXPECT_EQ(a.weibull.k, 4e29);
+  EXPECT_EQ(a.weibull.m, 9.0);
+  Material b;
+  ASSERT_EQ(io::material_from_pairs(io::material_to_pairs(a), "w", "", 0, b), "");
+  EXPECT_EQ(b.weibull.k, a.weibull.k);
+  EXPECT_EQ(b.weibull.m, a.weibull.m);
+  // one without the other, and the accepted ranges
+  std::vector<io::KeyValue> only_k(base);
+  only_k.push_back({"weibull_k", "4e29", 12});
+  EXPECT_NE(io::material_from_pairs(only_k, "w", "", 0, b).find("'weibull_k' needs 'weibull_m'"), std::string::npos);
+  std::vector<io::KeyValue> only_m(base);
+  only_m.push_back({"weibull_m", "9", 12});
+  EXPECT_NE(io::material_from_pairs(only_m, "w", "", 0, b).find("'weibull_m' needs 'weibull_k'"), std::string::npos);
+  for (const char *bad_m : {"0.5", "60", "-1"}) {
+    std::vector<io::KeyValue> r(base);
+    r.push_back({"weibull_k", "4e29", 12});
+    r.push_back({"weibull_m", bad_m, 13});
+    EXPECT_NE(io::material_from_pairs(r, "w", "", 0, b).find("weibull_m"), std::string::npos) << bad_m;
+    EXPECT_NE(io::material_from_pairs(r, "w", "", 0, b).find("accepted range"), std::string::npos) << bad_m;
+  }
+  std::vector<io::KeyValue> r(base);
+  r.push_back({"weibull_k", "0", 12});
+  r.push_back({"weibull_m", "9", 13});
+  EXPECT_NE(io::material_from_pairs(r, "w", "", 0, b).find("accepted range"), std::string::npos);
+}
+
 TEST(MaterialIO, ListingChecksTheGrammar)
 {
   std::vector<std::string> names;

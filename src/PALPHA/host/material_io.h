@@ -43,7 +43,8 @@ namespace detail {
 
 struct Spec {
   const char *key;
-  int group;    // 0 Tillotson required, 1 cut-off optional, 2 crush, 3 porosity, 4 strength, 5 yield
+  int group;    // 0 Tillotson required, 1 cut-off optional, 2 crush, 3 porosity, 4 strength, 5 yield,
+                // 6 Weibull flaws (damage)
 };
 
 inline const std::vector<Spec> &specs()
@@ -54,7 +55,7 @@ inline const std::vector<Spec> &specs()
       {"c_min", 1},  {"crush", 2}, {"alpha0", 3}, {"P_e", 3},     {"P_t", 3},     {"P_s", 3},
       {"alpha_e", 3}, {"alpha_t", 3}, {"n1", 3},  {"n2", 3},      {"c_s0", 3},    {"c_e", 3},
       {"shear_modulus", 4}, {"poisson", 4}, {"yield", 4}, {"Y0", 5}, {"Y_M", 5}, {"mu_f", 5},
-      {"mu_i", 5},   {"mu_d", 5},  {"E_melt", 5}};
+      {"mu_i", 5},   {"mu_d", 5},  {"E_melt", 5}, {"weibull_k", 6}, {"weibull_m", 6}};
   return s;
 }
 
@@ -157,7 +158,8 @@ inline const std::vector<Range> &ranges()
       {"c_e", 0.0, 1.0e5, "m/s"},        {"shear_modulus", 1.0e3, 1.0e13, "Pa"},
       {"poisson", -0.99, 0.499, ""},     {"Y0", 0.0, 1.0e11, "Pa"},     {"Y_M", 0.0, 1.0e11, "Pa"},
       {"mu_f", 0.0, 10.0, ""},           {"mu_i", 0.0, 10.0, ""},       {"mu_d", 0.0, 10.0, ""},
-      {"E_melt", 1.0, 1.0e12, "J/kg"}};
+      {"E_melt", 1.0, 1.0e12, "J/kg"},  {"weibull_k", 1.0, 1.0e80, "m^-3"},
+      {"weibull_m", 1.0, 50.0, ""}};
   return r;
 }
 
@@ -375,6 +377,16 @@ inline std::string material_from_pairs(const std::vector<KeyValue> &kv, const st
     return bad("Y_M", "must be > Y0 (got Y_M = " + detail::fmt(g.yield.Y_M) + ", Y0 = " +
                    detail::fmt(g.yield.Y0) + ")");
 
+  // Weibull flaws of the damage model: both parameters or neither
+  m.weibull = WeibullParams{0.0, 0.0};
+  {
+    const KeyValue *wk = find("weibull_k"), *wm = find("weibull_m");
+    if (wk && !wm) return loc(wk->line) + "parameter 'weibull_k' needs 'weibull_m' (the Weibull exponent)";
+    if (wm && !wk) return loc(wm->line) + "parameter 'weibull_m' needs 'weibull_k' (flaws per m^3)";
+    if (wk && !(err = get("weibull_k", true, 0.0, m.weibull.k)).empty()) return err;
+    if (wm && !(err = get("weibull_m", true, 0.0, m.weibull.m)).empty()) return err;
+  }
+
   // magnitudes: every parameter given (or required) lies in its accepted range
   for (const auto &r : detail::ranges()) {
     const KeyValue *p = find(r.key);
@@ -431,6 +443,10 @@ inline std::vector<KeyValue> material_to_pairs(const Material &m)
       for (const auto &p : y)
         if (k == p.first) kv.push_back({k, num(p.second), 0});
     if (g.yield.model != YIELD_NONE && g.yield.E_melt > 0.0) kv.push_back({"E_melt", num(g.yield.E_melt), 0});
+  }
+  if (m.weibull.k > 0.0) {
+    kv.push_back({"weibull_k", num(m.weibull.k), 0});
+    kv.push_back({"weibull_m", num(m.weibull.m), 0});
   }
   return kv;
 }

@@ -18,6 +18,7 @@
 
 #include "atom.h"
 #include "error.h"
+#include "fix_sph_damage.h"
 #include "memory.h"
 #include "modify.h"
 #include "update.h"
@@ -29,6 +30,7 @@ using F = FixSPHPalpha;
 
 namespace {
 constexpr int VON_MISES = -1;    // computed from the S fields, not stored
+constexpr int DAMAGE = -2;       // the damage that acts, owned by fix sph/damage (0 without it)
 struct Column {
   const char *key;
   int field;
@@ -42,13 +44,13 @@ const Column columns[] = {
     {"sxx", F::S_XX, 0.0},          {"syy", F::S_YY, 0.0},         {"szz", F::S_ZZ, 0.0},
     {"sxy", F::S_XY, 0.0},          {"sxz", F::S_XZ, 0.0},         {"syz", F::S_YZ, 0.0},
     {"plastic_strain", F::EPS_P, 0.0}, {"yielded", F::YIELDED, 0.0},
-    {"von_mises", VON_MISES, 0.0},
+    {"von_mises", VON_MISES, 0.0},  {"damage", DAMAGE, 0.0},
 };
 constexpr int ncolumns = sizeof(columns) / sizeof(columns[0]);
 }    // namespace
 
 ComputeSPHPalphaAtom::ComputeSPHPalphaAtom(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), nmax(0), vec(nullptr), array(nullptr), fix(nullptr)
+    Compute(lmp, narg, arg), nmax(0), vec(nullptr), array(nullptr), fix(nullptr), damage(nullptr)
 {
   if (narg < 4) utils::missing_cmd_args(FLERR, "compute sph/palpha/atom", error);
   for (int iarg = 3; iarg < narg; ++iarg) {
@@ -58,7 +60,7 @@ ComputeSPHPalphaAtom::ComputeSPHPalphaAtom(LAMMPS *lmp, int narg, char **arg) :
       error->all(FLERR,
                  "Unknown compute sph/palpha/atom keyword: {} (allowed: rho, e, pressure, sound, "
                  "alpha, alpha_p, iterations, residual, flags, drho, de, sxx, syy, szz, sxy, sxz, "
-                 "syz, plastic_strain, yielded, von_mises)",
+                 "syz, plastic_strain, yielded, von_mises, damage)",
                  palpha::io::clip(arg[iarg]));
     what.push_back(k);
   }
@@ -78,6 +80,8 @@ void ComputeSPHPalphaAtom::init()
   if (fixes.empty()) error->all(FLERR, "Compute sph/palpha/atom requires fix sph/palpha");
   fix = dynamic_cast<FixSPHPalpha *>(fixes.front());
   if (!fix) error->all(FLERR, "Compute sph/palpha/atom: fix sph/palpha has an unexpected type");
+  auto dfixes = modify->get_fix_by_style(palpha_glue::DAMAGE_STYLE);
+  damage = dfixes.empty() ? nullptr : dynamic_cast<FixSPHDamage *>(dfixes.front());
 }
 
 void ComputeSPHPalphaAtom::compute_peratom()
@@ -99,7 +103,8 @@ void ComputeSPHPalphaAtom::compute_peratom()
   const int *mask = atom->mask;
   for (size_t k = 0; k < what.size(); ++k) {
     const Column &col = columns[what[k]];
-    const double *src = (col.field >= 0 && fix->has(col.field)) ? fix->field(col.field) : nullptr;
+    const double *src = (col.field >= 0 && fix->has(col.field)) ? fix->field(col.field)
+        : (col.field == DAMAGE && damage) ? damage->acting() : nullptr;
     const bool vm = col.field == VON_MISES && fix->has(F::S_XX);
     const double *S[6] = {nullptr};
     for (int k = 0; k < 6 && vm; ++k) S[k] = fix->field(F::S_XX + k);

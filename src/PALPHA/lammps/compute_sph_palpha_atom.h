@@ -33,6 +33,7 @@ class ComputeSPHPalphaAtom : public Compute {
   double *vec;
   double **array;
   class FixSPHPalpha *fix;
+  class FixSPHDamage *damage;    // for the column damage (nullptr: D = 0)
 };
 
 }    // namespace LAMMPS_NS

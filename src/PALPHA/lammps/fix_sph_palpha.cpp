@@ -17,9 +17,12 @@
 
 #include "fix_sph_palpha.h"
 
+#include "fix_sph_damage.h"
+
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
+#include "fix_sph_damage.h"
 #include "force.h"
 #include "memory.h"
 #include "modify.h"
@@ -121,7 +124,7 @@ const F::FieldSpec &FixSPHPalpha::field_spec(int f)
 
 FixSPHPalpha::FixSPHPalpha(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), binding(BIND_FIXED), total_solve(0.0), total_fail(0.0), run_fail(0.0),
-    warned(0), pinfo(nullptr), pair_seen(nullptr)
+    warned(0), pinfo(nullptr), damage(nullptr), pair_seen(nullptr)
 {
   time_integrate = 1;
   restart_peratom = 1;
@@ -131,10 +134,11 @@ FixSPHPalpha::FixSPHPalpha(LAMMPS *lmp, int narg, char **arg) :
   create_attribute = 1;
   // global vector: the time step and its limits (doc page, "Output info")
   vector_flag = 1;
-  size_vector = 7;
+  size_vector = 8;
   global_freq = 1;
   extvector = 0;
   for (int k = 0; k < NLIMIT; ++k) limit[k] = palpha::P_HUGE, limit_tag[k] = 0.0;
+  lim_damage = palpha::P_HUGE;
   stats = palpha::solve_stats_zero();
 
   for (int f = 0; f < NFIELD; ++f) {
@@ -305,6 +309,8 @@ void FixSPHPalpha::init()
   if (layout_ == RATE_LAYOUT) {
     if (!(dalpha_max > 0.0)) error->all(FLERR, "Fix sph/palpha dalpha must be > 0");
   }
+  auto dfixes = modify->get_fix_by_style(palpha_glue::DAMAGE_STYLE);
+  damage = dfixes.empty() ? nullptr : dynamic_cast<FixSPHDamage *>(dfixes.front());
   refresh_custom();
   // a state set by hand (set, Python) is checked before any force sees it
   scan_state();
@@ -425,6 +431,7 @@ void FixSPHPalpha::final_integrate()
   double *ax = arr[AX], *ay = arr[AY], *az = arr[AZ];
   const double *drho = arr[DRHO], *de = arr[DE];
   const palpha_glue::PairInfo *pi = (layout_ == RATE_LAYOUT || strength_) ? info() : nullptr;
+  const double *dmg = damage ? damage->acting() : nullptr;    // the yield of damaged material
   double ramax = 0.0;
 
   for (int i = 0; i < nlocal; ++i) {
@@ -477,7 +484,8 @@ void FixSPHPalpha::final_integrate()
       }
       const palpha::Sym3 S = {arr[S_XX][i], arr[S_YY][i], arr[S_ZZ][i], arr[S_XY][i], arr[S_XZ][i], arr[S_YZ][i]};
       const palpha::YieldUpdate y = palpha::yield_update(pi->types[type[i]].mat.str, S, arr[PRESS][i], e[i],
-                                                         active[ALPHA] ? arr[ALPHA][i] : 1.0, 0.0);
+                                                         active[ALPHA] ? arr[ALPHA][i] : 1.0,
+                                                         dmg ? dmg[i] : 0.0);
       arr[YIELDED][i] = y.yielded;
       if (y.yielded) {
         arr[S_XX][i] = y.S.xx;
@@ -586,10 +594,12 @@ void FixSPHPalpha::scan_state()
     const double dE = palpha::energy_step(frac_e, e[i], tt[type[i]].escale, de[i]);
     if (dE < lim_e) lim_e = dE, tag_e = tag[i];
   }
-  double local[NLIMIT + 2] = {palpha::signal_step(cfl, *pi->signal_rate), lim_rho, lim_e,
-                              palpha::distension_step(dalpha_max, rate_alpha_max), bad, stats.fail_tag};
-  double all[NLIMIT + 2];
-  MPI_Allreduce(local, all, NLIMIT + 2, MPI_DOUBLE, MPI_MIN, world);
+  double local[NLIMIT + 3] = {palpha::signal_step(cfl, *pi->signal_rate), lim_rho, lim_e,
+                              palpha::distension_step(dalpha_max, rate_alpha_max), bad, stats.fail_tag,
+                              damage ? damage->local_dt_limit() : big};
+  double all[NLIMIT + 3];
+  MPI_Allreduce(local, all, NLIMIT + 3, MPI_DOUBLE, MPI_MIN, world);
+  lim_damage = all[NLIMIT + 2];
 
   if (all[NLIMIT] < big) {
     // the owner of the offending atom tells the others what is wrong with it
@@ -646,6 +656,7 @@ double FixSPHPalpha::compute_dt()
   int which = BIND_FIXED;
   for (int k = 0; k < NLIMIT; ++k)
     if (limit[k] < dt) dt = limit[k], which = BIND_SIGNAL + k;
+  if (lim_damage < dt) dt = lim_damage, which = BIND_DAMAGE;
   if (dt_max > 0.0 && dt_max <= dt) dt = dt_max, which = BIND_DTMAX;
   if (!adapt) {
     binding = BIND_FIXED;
@@ -664,7 +675,8 @@ double FixSPHPalpha::compute_dt()
                update->ntimestep);
   if (!(dt > 0.0))
     error->all(FLERR, "Fix sph/palpha: time step {:.6g} from the {} limit at step {} is not positive",
-               dt, which == BIND_SIGNAL ? "signal" : which == BIND_RHO ? "density" : which == BIND_E ? "energy" : "alpha",
+               dt, which == BIND_SIGNAL ? "signal" : which == BIND_RHO ? "density" : which == BIND_E ? "energy"
+                 : which == BIND_DAMAGE ? "damage" : "alpha",
                update->ntimestep);
   if (dt_min > 0.0 && dt < dt_min)
     error->all(FLERR, "Fix sph/palpha: time step {:.6g} fell below dtmin {:.6g} at step {}", dt,
@@ -684,6 +696,7 @@ double FixSPHPalpha::compute_vector(int n)
   if (n == 0) return update->dt;
   if (n >= 1 && n <= NLIMIT) return limit[n - 1] < palpha::P_HUGE ? limit[n - 1] : 0.0;
   if (n == NLIMIT + 1) return binding;
+  if (n == NLIMIT + 3) return lim_damage < palpha::P_HUGE ? lim_damage : 0.0;
   if (binding == BIND_RHO) return limit_tag[LIM_RHO];
   if (binding == BIND_E) return limit_tag[LIM_E];
   return 0.0;

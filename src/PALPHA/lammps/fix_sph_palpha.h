@@ -148,7 +148,7 @@ class FixSPHPalpha : public Fix {
 
   // time-step limits of the last scan (global vector of the fix, doc page)
   enum Limit { LIM_SIGNAL = 0, LIM_RHO, LIM_E, LIM_ALPHA, NLIMIT };
-  enum Binding { BIND_FIXED = 0, BIND_SIGNAL, BIND_RHO, BIND_E, BIND_ALPHA, BIND_DTMAX };
+  enum Binding { BIND_FIXED = 0, BIND_SIGNAL, BIND_RHO, BIND_E, BIND_ALPHA, BIND_DTMAX, BIND_DAMAGE };
 
  private:
   int layout_;
@@ -165,6 +165,7 @@ class FixSPHPalpha : public Fix {
   double rate_alpha_max;           // max |d alpha|/dt of the last step (local)
   double limit[NLIMIT];            // global time-step limits of the last scan (P_HUGE: none)
   double limit_tag[NLIMIT];        // atom that sets the rho and e limits (0: none)
+  double lim_damage;               // fix sph/damage's limit on the growth of D^(1/3) per step (P_HUGE: none)
   int binding;                     // which limit set the step (Binding)
 
   // solver health
@@ -174,6 +175,7 @@ class FixSPHPalpha : public Fix {
   int warned;                      // the first failure of this run was reported
 
   const palpha_glue::PairInfo *pinfo;    // the pair's tables, cached for pair_seen
+  class FixSPHDamage *damage;            // fix sph/damage or nullptr (found in init)
   class Pair *pair_seen;
   std::string pair_style_seen;
   const palpha_glue::PairInfo *info();

@@ -15,6 +15,7 @@
 
 #include "pair_sph_tillotson_palpha.h"
 
+#include "fix_sph_damage.h"
 #include "fix_sph_palpha.h"
 
 #include "atom.h"
@@ -32,6 +33,7 @@
 
 #include "host/material_io.h"
 #include "physics/artificial_stress_kernel.h"
+#include "physics/damage_kernel.h"
 #include "physics/kernel_correction_kernel.h"
 #include "physics/particle_eos_kernel.h"
 #include "physics/sph_pair_kernel.h"
@@ -112,7 +114,7 @@ constexpr int RESTART_VERSION = 3;    // 3: artificial_stress, correction, balsa
 /* ---------------------------------------------------------------------- */
 
 PairSPHTillotsonPalpha::PairSPHTillotsonPalpha(LAMMPS *lmp) :
-    Pair(lmp), have_materials(false), fix(nullptr), signal_max(0.0), corr_fallback_run(0.0), summary_due(true),
+    Pair(lmp), have_materials(false), fix(nullptr), damage(nullptr), signal_max(0.0), corr_fallback_run(0.0), summary_due(true),
     comm_stage(STAGE_STATE), nt1(0)
 {
   if (lmp->citeme) lmp->citeme->add(cite_pair_sph_palpha);
@@ -188,6 +190,7 @@ void PairSPHTillotsonPalpha::update_info()
   info.rate_substeps = rate_maxsub;
   info.signal_rate = &signal_max;
   info.correction_fallbacks = &corr_fallback_run;
+  info.pairs = pairs.empty() ? nullptr : pairs.data();
 }
 
 void *PairSPHTillotsonPalpha::extract(const char *name, int &dim)
@@ -450,9 +453,12 @@ void PairSPHTillotsonPalpha::init_style()
     error->all(FLERR, "Pair style sph/tillotson/palpha requires fix sph/palpha (it owns the per-atom state)");
   fix = dynamic_cast<FixSPHPalpha *>(fixes.front());
   if (!fix) error->all(FLERR, "Pair style sph/tillotson/palpha: fix sph/palpha has an unexpected type");
-  // ghost fields of the fix, plus the velocity
+  // fix sph/damage, if any: the damage that acts (found by its exact style)
+  auto dfixes = modify->get_fix_by_style(palpha_glue::DAMAGE_STYLE);
+  damage = dfixes.empty() ? nullptr : dynamic_cast<FixSPHDamage *>(dfixes.front());
+  // ghost fields of the fix, plus the velocity (and the damage)
   // the state stage and the pre-pass stage (correction: C, B; balsara: f, the gradient sums)
-  comm_forward = std::max(static_cast<int>(fix->forward_fields().size()) + 3,
+  comm_forward = std::max(static_cast<int>(fix->forward_fields().size()) + 3 + (damage ? 1 : 0),
                           (correction_on ? 6 : 0) + (balsara_on ? 1 : 0));
   comm_reverse = std::max(static_cast<int>(fix->reverse_fields().size()) + (strength_active() ? 9 : 0),
                           (correction_on ? 6 : 0) + (balsara_on ? 9 : 0));
@@ -555,6 +561,7 @@ void PairSPHTillotsonPalpha::eos_pass()
   palpha::SolveStats st = palpha::solve_stats_zero();
   double rate_max = 0.0;
   const bool strength = info.strength != 0;
+  const double *dmg = damage ? damage->acting() : nullptr;
 
   for (int i = 0; i < nlocal; ++i) {
     const int t = type[i];
@@ -580,7 +587,7 @@ void PairSPHTillotsonPalpha::eos_pass()
       resid[i] = r.residual;
       flags[i] = porous ? r.bisection + 2 * (1 - r.converged) : 0.0;
     }
-    P[i] = r.P;
+    P[i] = dmg ? palpha::damaged_pressure(r.P, dmg[i]) : r.P;
     // with strength the signal speed is the longitudinal one (time step, viscosity)
     c[i] = (strength && tt.mat.str.mu > 0.0)
         ? palpha::longitudinal_speed(r.c, palpha::porous_shear_modulus(tt.mat.str, r.alpha), rho[i])
@@ -717,6 +724,7 @@ template <int FEAT> void PairSPHTillotsonPalpha::pair_loop()
   const int newton_pair = force->newton_pair;
   const double *rho = fix->field(F::RHO), *P = fix->field(F::PRESS), *c = fix->field(F::SOUND);
   double *drho = fix->field(F::DRHO), *de = fix->field(F::DE);
+  const double *dmg = damage ? damage->acting() : nullptr;    // owned and ghost (forward comm)
   const int nclear = newton_pair ? nall : nlocal;
   for (int i = 0; i < nclear; ++i) drho[i] = de[i] = 0.0;
 
@@ -732,6 +740,9 @@ template <int FEAT> void PairSPHTillotsonPalpha::pair_loop()
     srho2.resize(nall);
     for (int k = 0; k < nall; ++k)
       srho2[k] = palpha::stress_term(palpha::Sym3{S[0][k], S[1][k], S[2][k], S[3][k], S[4][k], S[5][k]}, rho[k]);
+    if (dmg)    // the deviator that acts (damage_kernel.h); the ghosts' D came with the state
+      for (int k = 0; k < nall; ++k)
+        srho2[k] = palpha::sym3_scale(srho2[k], palpha::damaged_deviator_factor(types[type[k]].mat.str.yield, dmg[k]));
   }
   if constexpr (ASTRESS) {
     // per particle: R from the total stress (ghosts have P, S and rho) and the spacing
@@ -742,8 +753,9 @@ template <int FEAT> void PairSPHTillotsonPalpha::pair_loop()
     rstress.resize(nall);
     spacing.resize(nall);
     for (int k = 0; k < nall; ++k) {
-      const palpha::Sym3 Sk = STRENGTH ? palpha::Sym3{S[0][k], S[1][k], S[2][k], S[3][k], S[4][k], S[5][k]}
-                                       : palpha::sym3_zero();
+      palpha::Sym3 Sk = STRENGTH ? palpha::Sym3{S[0][k], S[1][k], S[2][k], S[3][k], S[4][k], S[5][k]}
+                                 : palpha::sym3_zero();
+      if (STRENGTH && dmg) Sk = palpha::sym3_scale(Sk, palpha::damaged_deviator_factor(types[type[k]].mat.str.yield, dmg[k]));
       rstress[k] = palpha::artificial_stress_tensor(P[k], Sk, rho[k], as_eps);
       spacing[k] = palpha::particle_spacing(dim, rmass ? rmass[k] : mass[type[k]], rho[k]);
     }
@@ -883,6 +895,7 @@ void PairSPHTillotsonPalpha::strength_pass()
     S[k] = fix->field(F::S_XX + k);
     DS[k] = fix->field(F::DS_XX + k);
   }
+  const double *dmg = damage ? damage->acting() : nullptr;
   for (int i = 0; i < nlocal; ++i) {
     const palpha::StrengthParams &g = types[type[i]].mat.str;
     if (!(g.mu > 0.0)) {
@@ -904,7 +917,9 @@ void PairSPHTillotsonPalpha::strength_pass()
     DS[3][i] = r.xy;
     DS[4][i] = r.xz;
     DS[5][i] = r.yz;
-    de[i] += palpha::sym3_ddot(Si, eps) * ir;
+    // the work of the deviator that acted in the force (damage_kernel.h)
+    const double fS = dmg ? palpha::damaged_deviator_factor(g.yield, dmg[i]) : 1.0;
+    de[i] += fS * palpha::sym3_ddot(Si, eps) * ir;
   }
 }
 
@@ -926,12 +941,14 @@ int PairSPHTillotsonPalpha::pack_forward_comm(int n, int *list, double *buf, int
   }
   const std::vector<int> &fw = fix->forward_fields();
   double **v = atom->v;
+  const double *dmg = damage ? damage->acting() : nullptr;
   for (int k = 0; k < n; ++k) {
     const int j = list[k];
     for (int fld : fw) buf[m++] = fix->field(fld)[j];
     buf[m++] = v[j][0];
     buf[m++] = v[j][1];
     buf[m++] = v[j][2];
+    if (dmg) buf[m++] = dmg[j];
   }
   return m;
 }
@@ -948,11 +965,13 @@ void PairSPHTillotsonPalpha::unpack_forward_comm(int n, int first, double *buf)
   }
   const std::vector<int> &fw = fix->forward_fields();
   double **v = atom->v;
+  double *dmg = damage ? damage->acting() : nullptr;
   for (int i = first; i < first + n; ++i) {
     for (int fld : fw) fix->field(fld)[i] = buf[m++];
     v[i][0] = buf[m++];
     v[i][1] = buf[m++];
     v[i][2] = buf[m++];
+    if (dmg) dmg[i] = buf[m++];
   }
 }
 

@@ -31,6 +31,7 @@ PairStyle(sph/tillotson/palpha,PairSPHTillotsonPalpha);
 namespace LAMMPS_NS {
 
 class FixSPHPalpha;
+class FixSPHDamage;
 
 class PairSPHTillotsonPalpha : public Pair {
  public:
@@ -83,6 +84,7 @@ class PairSPHTillotsonPalpha : public Pair {
   palpha_glue::PairInfo info;                   // what fix sph/palpha sees (extract)
 
   FixSPHPalpha *fix;
+  FixSPHDamage *damage;    // fix sph/damage or nullptr (no damage: nothing changes)
   double signal_max;    // largest signal rate 1/dt of the last evaluation (this rank)
   double corr_fallback_run;    // correction fall-backs to C = I in this run (this rank; the fix reports)
   bool summary_due;     // print the per-type summary at the next init

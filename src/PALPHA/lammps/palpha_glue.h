@@ -24,6 +24,7 @@ namespace palpha_glue {
 // exact style names (LAMMPS utils::strmatch patterns)
 constexpr const char *PAIR_STYLE = "^sph/tillotson/palpha$";
 constexpr const char *FIX_STYLE = "^sph/palpha$";
+constexpr const char *DAMAGE_STYLE = "^sph/damage$";
 // name of the pair's table for Pair::extract()
 constexpr const char *PAIR_INFO = "sph/tillotson/palpha:info";
 
@@ -61,6 +62,7 @@ struct PairInfo {
   int rate_substeps;
   const double *signal_rate;    // largest signal rate 1/dt of the last evaluation (this rank)
   double *correction_fallbacks;    // kernel-correction fall-backs of the run (this rank; reset by the fix)
+  const PairTable *pairs;          // pairs[itype * (ntypes + 1) + jtype] (h of a type: pairs[t * (ntypes + 1) + t])
 };
 
 }    // namespace palpha_glue

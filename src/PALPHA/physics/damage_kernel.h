@@ -32,13 +32,6 @@
 
 namespace palpha {
 
-// Weibull flaw distribution of the matrix, n(eps) = k eps^m flaws per m^3
-// with an activation strain below eps.
-struct WeibullParams {
-  double k;    // m^-3
-  double m;    // dimensionless, > 0
-};
-
 // ---------------------------------------------------------------------------
 // Counter-based random numbers: the splitmix64 finaliser (Steele, Lea &
 // Flood 2014) applied to a key built from (seed, tag, index). A pure
@@ -147,7 +140,8 @@ PALPHA_INLINE double total_damage(double D_tensile, double D_porous)
 }
 
 // Pressure that acts: tension is carried by the undamaged fraction only.
-PALPHA_INLINE double damaged_pressure(double P, double D) { return P < 0.0 ? (1.0 - D) * P : P; }
+// (+ 0.0: a fully damaged particle has P = +0, not -0)
+PALPHA_INLINE double damaged_pressure(double P, double D) { return P < 0.0 ? (1.0 - D) * P + 0.0 : P; }
 
 // Factor on the deviatoric stress in the force and the energy equation:
 // (1 - D), or 1 for the Collins model, whose yield surface carries D.

@@ -62,10 +62,18 @@ struct StrengthParams {
   YieldParams yield;
 };
 
+// Weibull flaw distribution of the matrix (damage_kernel.h): n(eps) = k eps^m
+// flaws per m^3 with an activation strain below eps. k = 0: no tensile damage.
+struct WeibullParams {
+  double k;    // m^-3
+  double m;    // dimensionless, > 0
+};
+
 struct Material {
   TillotsonParams eos;
   PorosityParams por;
   StrengthParams str;
+  WeibullParams weibull;
 };
 
 }    // namespace palpha

@@ -16,8 +16,10 @@
 #include "library.h"
 #include "version.h"
 
+#include "compute_sph_fragments.h"
 #include "compute_sph_palpha_atom.h"
 #include "compute_sph_palpha_solver.h"
+#include "fix_sph_damage.h"
 #include "fix_sph_palpha.h"
 #include "pair_sph_tillotson_palpha.h"
 
@@ -42,9 +44,17 @@ void *fix_creator(void *lmp, int narg, char **arg)
 {
   return new FixSPHPalpha(static_cast<LAMMPS *>(lmp), narg, arg);
 }
+void *damage_creator(void *lmp, int narg, char **arg)
+{
+  return new FixSPHDamage(static_cast<LAMMPS *>(lmp), narg, arg);
+}
 void *compute_atom_creator(void *lmp, int narg, char **arg)
 {
   return new ComputeSPHPalphaAtom(static_cast<LAMMPS *>(lmp), narg, arg);
+}
+void *compute_fragments_creator(void *lmp, int narg, char **arg)
+{
+  return new ComputeSPHFragments(static_cast<LAMMPS *>(lmp), narg, arg);
 }
 void *compute_solver_creator(void *lmp, int narg, char **arg)
 {
@@ -82,6 +92,11 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   p.creator.v2 = (lammpsplugin_factory2 *) &fix_creator;
   (*reg)(&p, lmp);
 
+  p.name = "sph/damage";
+  p.info = "Grady-Kipp tensile and porous damage for sph/tillotson/palpha";
+  p.creator.v2 = (lammpsplugin_factory2 *) &damage_creator;
+  (*reg)(&p, lmp);
+
   p.style = "compute";
   p.name = "sph/palpha/atom";
   p.info = "per-atom SPH/P-alpha state";
@@ -91,5 +106,10 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   p.name = "sph/palpha/solver";
   p.info = "global porosity solver health";
   p.creator.v2 = (lammpsplugin_factory2 *) &compute_solver_creator;
+  (*reg)(&p, lmp);
+
+  p.name = "sph/fragments";
+  p.info = "fragments of damaged bodies: ids, largest fragments, catalogue";
+  p.creator.v2 = (lammpsplugin_factory2 *) &compute_fragments_creator;
   (*reg)(&p, lmp);
 }

@@ -1,0 +1,163 @@
+# SPDX-License-Identifier: GPL-2.0-only
+# SPDX-FileCopyrightText: 2026 lammps-palpha developers
+"""Fragments from particle data (a dump frame), cumulative mass distributions, plots.
+
+The definition is that of ``compute sph/fragments`` (doc/lammps/compute_sph_fragments.rst),
+implemented independently (a k-d tree and a union-find instead of LAMMPS neighbour lists and
+the iteration over ranks), so that it can check the compute and serve runs that did not use it:
+
+* two intact particles (damage below `damage`) closer than ``link * h`` are in one fragment;
+* a damaged particle links nothing but joins the fragment of its nearest intact particle within
+  the link distance (on a tie the smaller fragment id), else it is a fragment of its own;
+* a fragment's id is the smallest particle id in it.
+
+The cumulative mass distribution N(>m) and the largest-remnant fraction are those impact papers
+plot (e.g. Jutzi et al. 2009): fragments sorted by mass, m/M against the number of fragments at
+least that heavy, on log-log axes.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+__all__ = ["Catalogue", "catalogue", "catalogue_from_frame", "cumulative_distribution", "plot_cdf"]
+
+
+@dataclass
+class Catalogue:
+    """Fragments, heaviest first (the smaller id on a tie)."""
+    ids: np.ndarray          # fragment id (smallest particle id)
+    count: np.ndarray        # particles
+    mass: np.ndarray
+    com: np.ndarray          # (n, 3) centre of mass
+    velocity: np.ndarray     # (n, 3) mass-weighted velocity
+    fragment_of: np.ndarray  # fragment id of every particle (input order)
+    total_mass: float
+
+    @property
+    def n(self) -> int:
+        return len(self.ids)
+
+    @property
+    def largest_fraction(self) -> float:
+        return float(self.mass[0] / self.total_mass) if self.n else 0.0
+
+
+def _find(parent, i):
+    root = i
+    while parent[root] != root:
+        root = parent[root]
+    while parent[i] != root:    # path compression
+        parent[i], i = root, parent[i]
+    return root
+
+
+def catalogue(ids, x, mass, h, damage=None, v=None, link: float = 1.0, threshold: float = 1.0,
+              box=None) -> Catalogue:
+    """Fragments of N particles: ids (N,), positions x (N, 3), masses (N,), smoothing length h
+    (a number or (N,): the pair's h_ij is taken as the mean of the two), damage (N,) or None
+    (all intact), velocities (N, 3) or None. `box`: periodic lengths (3,) for cKDTree, or None."""
+    ids = np.asarray(ids, dtype=np.int64)
+    x = np.asarray(x, dtype=float)
+    mass = np.asarray(mass, dtype=float)
+    n = len(ids)
+    if x.shape != (n, 3) or mass.shape != (n,):
+        raise ValueError("ids, x (N, 3) and mass must describe the same N particles")
+    hh = np.broadcast_to(np.asarray(h, dtype=float), (n,))
+    D = np.zeros(n) if damage is None else np.asarray(damage, dtype=float)
+    vel = np.zeros((n, 3)) if v is None else np.asarray(v, dtype=float)
+    if not (link > 0):
+        raise ValueError(f"link must be > 0, got {link}")
+    intact = D < threshold
+    tree = cKDTree(x, boxsize=box)
+    reach = link * hh.max()
+    pairs = tree.query_pairs(reach, output_type="ndarray")
+    if len(pairs):
+        d = x[pairs[:, 0]] - x[pairs[:, 1]]
+        if box is not None:
+            b = np.asarray(box, dtype=float)
+            d -= b * np.round(d / b)
+        r = np.sqrt((d * d).sum(axis=1))
+        lk = link * 0.5 * (hh[pairs[:, 0]] + hh[pairs[:, 1]])
+        keep = r < lk
+        pairs, r = pairs[keep], r[keep]
+    else:
+        r = np.empty(0)
+    # intact-intact links: union-find, the root carrying the smallest id
+    parent = np.arange(n)
+    both = intact[pairs[:, 0]] & intact[pairs[:, 1]] if len(pairs) else np.zeros(0, bool)
+    for a, b in pairs[both]:
+        ra, rb = _find(parent, a), _find(parent, b)
+        if ra != rb:
+            if ids[ra] < ids[rb]:
+                parent[rb] = ra
+            else:
+                parent[ra] = rb
+    frag = np.array([ids[_find(parent, i)] for i in range(n)], dtype=np.int64)
+    # damaged particles: nearest intact partner within the link distance
+    out = frag.copy()
+    best_r = np.full(n, np.inf)
+    best_f = np.full(n, np.iinfo(np.int64).max)
+    for (a, b), rr in zip(pairs, r):
+        for p, q in ((a, b), (b, a)):
+            if not intact[p] and intact[q]:
+                if rr < best_r[p] or (rr == best_r[p] and frag[q] < best_f[p]):
+                    best_r[p], best_f[p] = rr, frag[q]
+    dam = ~intact
+    out[dam] = np.where(np.isfinite(best_r[dam]), best_f[dam], ids[dam])
+    # relabel to the smallest member id
+    uniq, inv = np.unique(out, return_inverse=True)
+    minid = np.full(len(uniq), np.iinfo(np.int64).max)
+    np.minimum.at(minid, inv, ids)
+    out = minid[inv]
+    uniq, inv = np.unique(out, return_inverse=True)
+    cnt = np.bincount(inv)
+    m = np.bincount(inv, weights=mass)
+    com = np.column_stack([np.bincount(inv, weights=mass * x[:, k]) for k in range(3)]) / m[:, None]
+    vv = np.column_stack([np.bincount(inv, weights=mass * vel[:, k]) for k in range(3)]) / m[:, None]
+    order = np.lexsort((uniq, -m))
+    return Catalogue(uniq[order], cnt[order], m[order], com[order], vv[order], out, float(mass.sum()))
+
+
+def catalogue_from_frame(frame, h, mass=None, damage: str | None = None, x_cols=("x", "y", "z"),
+                         v_cols=("vx", "vy", "vz"), link: float = 1.0, threshold: float = 1.0) -> Catalogue:
+    """Catalogue of one dump frame (lammps_palpha.dump.Frame). Columns are named: `damage`
+    (e.g. "f_dmg[1]" or "c_state[k]"), the positions `x_cols` (unwrapped ones, "xu" ..., for
+    periodic scenes) and velocities `v_cols` (used when present); `mass` a column name or a
+    number (one mass for all)."""
+    x = np.column_stack([frame[c] for c in x_cols])
+    m = frame[mass] if isinstance(mass, str) else np.full(frame.natoms, float(mass if mass is not None else 1.0))
+    v = np.column_stack([frame[c] for c in v_cols]) if all(c in frame for c in v_cols) else None
+    D = frame[damage] if damage else None
+    return catalogue(frame["id"], x, m, h, damage=D, v=v, link=link, threshold=threshold)
+
+
+def cumulative_distribution(masses, total=None):
+    """(m/M sorted descending, N(>= m)): the cumulative number of fragments at least as heavy."""
+    m = np.sort(np.asarray(masses, dtype=float))[::-1]
+    M = float(m.sum() if total is None else total)
+    return m / M, np.arange(1, len(m) + 1)
+
+
+def plot_cdf(catalogues: dict, path: str, title: str = "Cumulative fragment mass distribution"):
+    """Log-log N(>m) against m/M_target for one or more catalogues {label: Catalogue}."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(5.5, 4.2))
+    for label, cat in catalogues.items():
+        f, N = cumulative_distribution(cat.mass, cat.total_mass)
+        ax.step(f, N, where="post", label=f"{label} (largest {cat.largest_fraction:.3f})")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("m / M_target")
+    ax.set_ylabel("N(> m)")
+    ax.set_title(title)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return path

@@ -1,0 +1,387 @@
+/* ----------------------------------------------------------------------
+   SPDX-License-Identifier: GPL-2.0-only
+   SPDX-FileCopyrightText: 2026 lammps-palpha developers
+   lammps-palpha: LAMMPS styles (CPU).
+
+   fix sph/damage (doc/lammps/fix_sph_damage.rst). Per step, after fix
+   sph/palpha's corrector:
+     1. sigma_1 of the stress that acted (P of the evaluation, already
+        reduced by D in tension; (1 - D) S or S, damage_kernel.h);
+     2. eps = sigma_1/((1 - D) E); flaws with a threshold <= eps activate;
+     3. D_t^{1/3} grows by n_act c_g/R_s dt up to its cap (R_s = h of the
+        atom's type, c_g = 0.4 c_L);
+     4. D = min(1, D_t + D_p), D_p from the committed alpha_p.
+   The pair reads D in its next evaluation (and sends it to the ghosts).
+------------------------------------------------------------------------- */
+
+#include "fix_sph_damage.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "fix_sph_palpha.h"
+#include "force.h"
+#include "group.h"
+#include "memory.h"
+#include "modify.h"
+#include "pair.h"
+#include "update.h"
+#include "utils.h"
+
+#include "host/material_io.h"
+#include "physics/damage_kernel.h"
+#include "physics/strength_kernel.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <mpi.h>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+using F = FixSPHPalpha;
+
+namespace {
+constexpr int NFLAW_DEFAULT = 16;
+constexpr int NFLAW_MAX = 64;
+}    // namespace
+
+FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), nflaw(NFLAW_DEFAULT), seed(0), porous_on(1), dlimit(0.0), rate_max(0.0), dcbrt(nullptr), assigned(nullptr),
+    dact(nullptr), out(nullptr), state(nullptr), pinfo(nullptr)
+{
+  if (modify->get_fix_by_style(palpha_glue::DAMAGE_STYLE).size() > 0)
+    error->all(FLERR, "Only one fix sph/damage may be defined");
+  bool have_seed = false;
+  int iarg = 3;
+  while (iarg < narg) {
+    if (iarg + 1 >= narg) utils::missing_cmd_args(FLERR, std::string("fix sph/damage ") + arg[iarg], error);
+    const char *val = arg[iarg + 1];
+    if (strcmp(arg[iarg], "seed") == 0) {
+      const bigint s = utils::bnumeric(FLERR, val, false, lmp);
+      if (s <= 0) error->all(FLERR, "Fix sph/damage keyword seed must be a positive integer, got {}", val);
+      seed = static_cast<unsigned long long>(s);
+      have_seed = true;
+    } else if (strcmp(arg[iarg], "flaws") == 0) {
+      nflaw = utils::inumeric(FLERR, val, false, lmp);
+      if (nflaw < 1 || nflaw > NFLAW_MAX)
+        error->all(FLERR, "Fix sph/damage keyword flaws must be an integer in [1, {}], got {}", NFLAW_MAX, val);
+    } else if (strcmp(arg[iarg], "porous") == 0) {
+      porous_on = utils::logical(FLERR, val, false, lmp);
+    } else if (strcmp(arg[iarg], "dlimit") == 0) {
+      if (strcmp(val, "none") == 0)
+        dlimit = 0.0;
+      else {
+        dlimit = utils::numeric(FLERR, val, false, lmp);
+        if (!(dlimit > 0.0 && dlimit <= 1.0))
+          error->all(FLERR, "Fix sph/damage keyword dlimit must be none or a number in (0, 1], got {}", val);
+      }
+    } else {
+      error->all(FLERR, "Unknown fix sph/damage keyword: {} (allowed: seed, flaws, porous, dlimit)",
+                 palpha::io::clip(arg[iarg]));
+    }
+    iarg += 2;
+  }
+  if (!have_seed) error->all(FLERR, "Fix sph/damage requires the keyword seed (a positive integer)");
+  if (modify->get_fix_by_style(palpha_glue::FIX_STYLE).empty())
+    error->all(FLERR, "Fix sph/damage requires fix sph/palpha to be defined before it");
+
+  peratom_flag = 1;
+  size_peratom_cols = NCOL_FIXED + nflaw;
+  peratom_freq = 1;
+  vector_flag = 1;
+  size_vector = 3;
+  global_freq = 1;
+  extvector = -1;    // per entry: two counts (extensive), a mean (intensive)
+  extlist = new int[3]{1, 1, 0};
+  restart_peratom = 1;
+  maxexchange = nflaw + NCOL_FIXED + 2;
+
+  grow_arrays(atom->nmax);
+  atom->add_callback(Atom::GROW);
+  atom->add_callback(Atom::RESTART);
+  for (int i = 0; i < atom->nlocal; ++i) set_arrays(i);
+}
+
+FixSPHDamage::~FixSPHDamage()
+{
+  if (copymode) return;
+  atom->delete_callback(id, Atom::GROW);
+  atom->delete_callback(id, Atom::RESTART);
+  delete[] extlist;
+  memory->destroy(dcbrt);
+  memory->destroy(assigned);
+  memory->destroy(dact);
+  memory->destroy(out);
+}
+
+int FixSPHDamage::setmask()
+{
+  return FINAL_INTEGRATE;
+}
+
+/* ----------------------------------------------------------------------
+   fix sph/palpha and the pair's tables; the damage must be updated after
+   fix sph/palpha's corrector, so this fix comes later in the fix list
+------------------------------------------------------------------------- */
+
+void FixSPHDamage::find_state()
+{
+  state = nullptr;
+  int self = -1, other = -1, k = 0;
+  for (Fix *f : modify->get_fix_list()) {
+    if (f == this) self = k;
+    if (utils::strmatch(f->style, palpha_glue::FIX_STYLE)) {
+      other = k;
+      state = static_cast<FixSPHPalpha *>(f);
+    }
+    ++k;
+  }
+  if (!state) error->all(FLERR, "Fix sph/damage requires fix sph/palpha");
+  if (other > self) error->all(FLERR, "Fix sph/damage must be defined after fix sph/palpha");
+  Pair *p = force->pair_match(palpha_glue::PAIR_STYLE, 0);
+  int dim = 0;
+  pinfo = p ? static_cast<const palpha_glue::PairInfo *>(p->extract(palpha_glue::PAIR_INFO, dim)) : nullptr;
+  if (!pinfo || !pinfo->have_materials)
+    error->all(FLERR, "Fix sph/damage requires pair_style sph/tillotson/palpha with its materials");
+}
+
+void FixSPHDamage::init()
+{
+  find_state();
+  // some type of the group must be able to take damage
+  bool any = false;
+  for (int t = 1; t <= pinfo->ntypes; ++t) {
+    const palpha::Material &m = pinfo->types[t].mat;
+    any = any || m.weibull.k > 0.0 || (porous_on && state->has(F::ALPHA_P) && m.por.crush != palpha::CRUSH_NONE);
+  }
+  if (!any)
+    error->all(FLERR,
+               "Fix sph/damage: no material has Weibull flaws (weibull_k, weibull_m) or, with porous yes "
+               "and a porosity closure, a crush curve: nothing can be damaged");
+  // before the setup force evaluation (after read_restart both fixes have
+  // their state back): flaws for atoms without, and the damage that acts
+  const int *mask = atom->mask;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (!(mask[i] & groupbit)) continue;
+    if (assigned[i] == 0.0) assign_flaws(i);
+    update_acting(i);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   flaws of one atom from (seed, tag) and its volume m/rho when it gets them
+------------------------------------------------------------------------- */
+
+void FixSPHDamage::assign_flaws(int i)
+{
+  const palpha::WeibullParams &w = pinfo->types[atom->type[i]].mat.weibull;
+  double *fl = out[i] + NCOL_FIXED;
+  for (int l = 0; l < nflaw; ++l) fl[l] = 0.0;
+  assigned[i] = 1.0;
+  if (!(w.k > 0.0)) return;    // no flaws: this material takes porous damage only
+  const double mass = atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
+  const double rho = state->field(F::RHO)[i];
+  if (palpha::weibull_flaws(w, mass / rho, seed, static_cast<unsigned long long>(atom->tag[i]), nflaw, fl) != nflaw)
+    error->one(FLERR, "Fix sph/damage: atom {} has no valid volume m/rho (m = {}, rho = {}) for its flaws",
+               atom->tag[i], mass, rho);
+}
+
+void FixSPHDamage::update_acting(int i)
+{
+  const palpha::Material &m = pinfo->types[atom->type[i]].mat;
+  const double dt3 = dcbrt[i] * dcbrt[i] * dcbrt[i];
+  const double dp = (porous_on && state->has(F::ALPHA_P)) ? palpha::porous_damage(state->field(F::ALPHA_P)[i],
+                                                                                  m.por.crush != palpha::CRUSH_NONE
+                                                                                      ? m.por.alpha0
+                                                                                      : 1.0)
+                                                          : 0.0;
+  dact[i] = palpha::total_damage(dt3, dp);
+  out[i][C_D] = dact[i];
+  out[i][C_DT] = dt3;
+  out[i][C_DP] = dp;
+}
+
+/* ----------------------------------------------------------------------
+   one atom's step (see the file head)
+------------------------------------------------------------------------- */
+
+void FixSPHDamage::update_atom(int i, double dt)
+{
+  const int t = atom->type[i];
+  const palpha::Material &m = pinfo->types[t].mat;
+  if (m.weibull.k > 0.0) {
+    const double D = dact[i];
+    const double P = state->field(F::PRESS)[i];
+    const double rho = state->field(F::RHO)[i];
+    const double cL = state->field(F::SOUND)[i];    // longitudinal with strength, bulk without
+    const double alpha = state->has(F::ALPHA) ? state->field(F::ALPHA)[i] : 1.0;
+    double sigma1 = -P;
+    double mu = 0.0;
+    if (state->strength() && m.str.mu > 0.0) {
+      const double f = palpha::damaged_deviator_factor(m.str.yield, D);
+      const palpha::Sym3 S = {f * state->field(F::S_XX)[i], f * state->field(F::S_YY)[i],
+                              f * state->field(F::S_ZZ)[i], f * state->field(F::S_XY)[i],
+                              f * state->field(F::S_XZ)[i], f * state->field(F::S_YZ)[i]};
+      sigma1 = palpha::max_principal_stress(P, S);
+      mu = palpha::porous_shear_modulus(m.str, alpha);
+    }
+    const double K = rho * cL * cL - 4.0 * mu / 3.0;    // c_L^2 = (K + 4 mu/3)/rho
+    const double eps = K > 0.0 ? palpha::local_tensile_strain(sigma1, D, palpha::youngs_modulus(K, mu)) : 0.0;
+    const int n_old = static_cast<int>(out[i][C_NACT]);
+    const int n = palpha::active_flaws(out[i] + NCOL_FIXED, nflaw, n_old, eps);
+    const double R_s = pinfo->pairs[t * (pinfo->ntypes + 1) + t].k.h;
+    const double cg = palpha::CRACK_SPEED_FACTOR * cL;
+    dcbrt[i] = palpha::damage_step_cbrt(dcbrt[i], n, nflaw, cg, R_s, dt);
+    if (dcbrt[i] < palpha::damage_cap_cbrt(n, nflaw))    // still growing in the next step
+      rate_max = std::max(rate_max, palpha::damage_rate_cbrt(n, cg, R_s));
+    out[i][C_NACT] = n;
+    out[i][C_STRAIN] = eps;
+  }
+  update_acting(i);
+}
+
+void FixSPHDamage::final_integrate()
+{
+  const int nlocal = atom->nlocal;
+  const int *mask = atom->mask;
+  const double dt = update->dt;
+  rate_max = 0.0;
+  for (int i = 0; i < nlocal; ++i) {
+    if (!(mask[i] & groupbit)) continue;
+    if (assigned[i] == 0.0) assign_flaws(i);    // created during the run
+    update_atom(i, dt);
+  }
+}
+
+double FixSPHDamage::local_dt_limit() const
+{
+  return (dlimit > 0.0 && rate_max > 0.0) ? dlimit / rate_max : palpha::P_HUGE;
+}
+
+/* ----------------------------------------------------------------------
+   global vector: 1 atoms with D = 1, 2 atoms with active flaws,
+   3 mass-weighted mean D of the group
+------------------------------------------------------------------------- */
+
+double FixSPHDamage::compute_vector(int n)
+{
+  double loc[3] = {0.0, 0.0, 0.0}, mass_loc = 0.0;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    const double m = atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
+    loc[0] += dact[i] >= 1.0 ? 1.0 : 0.0;
+    loc[1] += out[i][C_NACT] > 0.0 ? 1.0 : 0.0;
+    loc[2] += m * dact[i];
+    mass_loc += m;
+  }
+  double glob[3], mass = 0.0;
+  MPI_Allreduce(loc, glob, 3, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(&mass_loc, &mass, 1, MPI_DOUBLE, MPI_SUM, world);
+  if (n == 2) return mass > 0.0 ? glob[2] / mass : 0.0;
+  return glob[n];
+}
+
+/* ----------------------------------------------------------------------
+   per-atom bookkeeping. Persistent: dcbrt, assigned, n_act, strain, the
+   flaws; D, D_t, D_p follow from them (update_acting).
+------------------------------------------------------------------------- */
+
+void FixSPHDamage::grow_arrays(int nmax)
+{
+  memory->grow(dcbrt, nmax, "sph/damage:dcbrt");
+  memory->grow(assigned, nmax, "sph/damage:assigned");
+  memory->grow(dact, nmax, "sph/damage:dact");
+  memory->grow(out, nmax, NCOL_FIXED + nflaw, "sph/damage:out");
+  array_atom = out;
+}
+
+void FixSPHDamage::copy_arrays(int i, int j, int /*delflag*/)
+{
+  dcbrt[j] = dcbrt[i];
+  assigned[j] = assigned[i];
+  dact[j] = dact[i];
+  for (int k = 0; k < NCOL_FIXED + nflaw; ++k) out[j][k] = out[i][k];
+}
+
+void FixSPHDamage::set_arrays(int i)
+{
+  dcbrt[i] = 0.0;
+  assigned[i] = 0.0;
+  dact[i] = 0.0;
+  for (int k = 0; k < NCOL_FIXED + nflaw; ++k) out[i][k] = 0.0;
+}
+
+int FixSPHDamage::pack_exchange(int i, double *buf)
+{
+  int m = 0;
+  buf[m++] = dcbrt[i];
+  buf[m++] = assigned[i];
+  for (int k = 0; k < NCOL_FIXED + nflaw; ++k) buf[m++] = out[i][k];
+  return m;
+}
+
+int FixSPHDamage::unpack_exchange(int nlocal, double *buf)
+{
+  int m = 0;
+  dcbrt[nlocal] = buf[m++];
+  assigned[nlocal] = buf[m++];
+  for (int k = 0; k < NCOL_FIXED + nflaw; ++k) out[nlocal][k] = buf[m++];
+  dact[nlocal] = out[nlocal][C_D];
+  return m;
+}
+
+// record: size, -version, nflaw, dcbrt, assigned, n_act, strain, flaws
+int FixSPHDamage::pack_restart(int i, double *buf)
+{
+  int m = 0;
+  buf[m++] = 7 + nflaw;
+  buf[m++] = -RESTART_VERSION;
+  buf[m++] = nflaw;
+  buf[m++] = dcbrt[i];
+  buf[m++] = assigned[i];
+  buf[m++] = out[i][C_NACT];
+  buf[m++] = out[i][C_STRAIN];
+  for (int l = 0; l < nflaw; ++l) buf[m++] = out[i][NCOL_FIXED + l];
+  return m;
+}
+
+void FixSPHDamage::unpack_restart(int nlocal, int nth)
+{
+  double **extra = atom->extra;
+  int m = 0;
+  for (int k = 0; k < nth; ++k) m += static_cast<int>(extra[nlocal][m]);
+  const double *rec = extra[nlocal] + m;
+  if (static_cast<int>(rec[1]) != -RESTART_VERSION)
+    error->one(FLERR, "Fix sph/damage: per-atom restart record of atom {} has version {} (this plugin reads {})",
+               atom->tag[nlocal], -static_cast<int>(rec[1]), RESTART_VERSION);
+  const int nf = static_cast<int>(rec[2]);
+  if (nf != nflaw)
+    error->one(FLERR,
+               "Fix sph/damage: the restart file was written with flaws {}, this fix has flaws {} (they must "
+               "agree: the stored flaws are the atoms' own)",
+               nf, nflaw);
+  if (static_cast<int>(rec[0]) != 7 + nflaw)
+    error->one(FLERR, "Fix sph/damage: per-atom restart record of atom {} is truncated", atom->tag[nlocal]);
+  set_arrays(nlocal);
+  dcbrt[nlocal] = rec[3];
+  assigned[nlocal] = rec[4];
+  out[nlocal][C_NACT] = rec[5];
+  out[nlocal][C_STRAIN] = rec[6];
+  for (int l = 0; l < nflaw; ++l) out[nlocal][NCOL_FIXED + l] = rec[7 + l];
+}
+
+int FixSPHDamage::size_restart(int /*i*/)
+{
+  return 7 + nflaw;
+}
+
+int FixSPHDamage::maxsize_restart()
+{
+  return 7 + nflaw;
+}
+
+double FixSPHDamage::memory_usage()
+{
+  return static_cast<double>(atom->nmax) * (3 + NCOL_FIXED + nflaw) * sizeof(double);
+}

@@ -1,0 +1,130 @@
+# SPDX-License-Identifier: GPL-2.0-only
+# SPDX-FileCopyrightText: 2026 lammps-palpha developers
+"""lammps_palpha.dump (columns by name, many frames, loud on a missing column)
+and lammps_palpha.fragments on point sets whose fragments are known by
+construction; the CLI subcommand on a written dump."""
+
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from lammps_palpha import dump, fragments
+
+DUMP = """ITEM: TIME
+1.5e-06
+ITEM: TIMESTEP
+100
+ITEM: NUMBER OF ATOMS
+3
+ITEM: BOX BOUNDS ff pp pp
+0 1
+0 1
+0 1
+ITEM: ATOMS id x c_st[1] f_dmg[1]
+3 0.3 30.0 0.0
+1 0.1 10.0 1.0
+2 0.2 20.0 0.5
+ITEM: TIMESTEP
+200
+ITEM: NUMBER OF ATOMS
+2
+ITEM: BOX BOUNDS ff pp pp
+0 1
+0 1
+0 1
+ITEM: ATOMS id x c_st[1] f_dmg[1]
+2 0.25 21.0 0.6
+1 0.15 11.0 1.0
+"""
+
+
+def test_reader_by_name_sorted_many_frames(tmp_path):
+    p = tmp_path / "a.dump"
+    p.write_text(DUMP)
+    frs = dump.read(str(p))
+    assert [f.step for f in frs] == [100, 200]
+    assert frs[0].time == 1.5e-6 and frs[1].time is None    # TIME belongs to its own frame only
+    np.testing.assert_array_equal(frs[0]["id"], [1, 2, 3])   # sorted by id
+    np.testing.assert_array_equal(frs[0]["c_st[1]"], [10.0, 20.0, 30.0])
+    np.testing.assert_array_equal(frs[1]["f_dmg[1]"], [1.0, 0.6])
+    assert frs[0].box.shape == (3, 2)
+    sel = dump.read(str(p), columns=["id", "f_dmg[1]"])
+    assert set(sel[0].data) == {"id", "f_dmg[1]"}
+    with pytest.raises(dump.MissingColumn, match=r"column 'vx' is not in this dump \(it has: id, x, c_st\[1\], f_dmg\[1\]\)"):
+        dump.read(str(p), columns=["vx"])
+    with pytest.raises(dump.MissingColumn):
+        frs[0]["c_st[2]"]
+
+
+def lattice(nx, ny, nz, dx, x0=0.0):
+    g = np.stack(np.meshgrid(np.arange(nx), np.arange(ny), np.arange(nz), indexing="ij"), -1).reshape(-1, 3)
+    return (g + 0.5) * dx + np.array([x0, 0.0, 0.0])
+
+
+def test_known_fragments():
+    dx, h = 1.0, 1.3
+    a, b = lattice(5, 4, 4, dx), lattice(4, 4, 4, dx, x0=8.0)    # gap 3 dx > 1.3
+    x = np.vstack([a, b])
+    ids = np.arange(1, len(x) + 1)
+    cat = fragments.catalogue(ids, x, np.ones(len(x)), h)
+    assert cat.n == 2 and list(cat.count) == [80, 64] and list(cat.ids) == [1, 81]
+    np.testing.assert_allclose(cat.com[0], a.mean(0))
+    # a fully damaged plane cuts block a (layer x = 2.5): the plane joins the
+    # nearer side, equidistant -> the smaller fragment id (the left one)
+    D = np.zeros(len(x))
+    D[np.isclose(x[:, 0], 2.5)] = 1.0
+    cat = fragments.catalogue(ids, x, np.ones(len(x)), h, damage=D)
+    assert cat.n == 3 and sorted(cat.count) == [32, 48, 64]
+    left = cat.fragment_of[np.isclose(x[:, 0], 0.5)][0]
+    assert np.all(cat.fragment_of[np.isclose(x[:, 0], 2.5)] == left)
+    # one damaged particle inside: still one fragment
+    D = np.zeros(len(x))
+    D[40] = 1.0
+    assert fragments.catalogue(ids, x, np.ones(len(x)), h, damage=D).n == 2
+    # ids are the smallest member id, also when a damaged particle has it
+    D = np.zeros(len(x))
+    D[0] = 1.0
+    cat = fragments.catalogue(ids, x, np.ones(len(x)), h, damage=D)
+    assert cat.ids[0] == 1 and cat.fragment_of[0] == 1
+    # a chain links across the whole body (friends of friends)
+    chain = np.column_stack([np.arange(50) * 0.9, np.zeros(50), np.zeros(50)])
+    assert fragments.catalogue(np.arange(1, 51), chain, np.ones(50), 1.0).n == 1
+    assert fragments.catalogue(np.arange(1, 51), chain, np.ones(50), 1.0, link=0.85).n == 50
+
+
+def test_periodic_box_links_across():
+    x = np.array([[0.2, 0.5, 0.5], [9.9, 0.5, 0.5]])
+    assert fragments.catalogue([1, 2], x, [1.0, 1.0], 1.0).n == 2
+    assert fragments.catalogue([1, 2], x, [1.0, 1.0], 1.0, box=[10.0, 10.0, 10.0]).n == 1
+
+
+def test_cumulative_distribution():
+    f, N = fragments.cumulative_distribution([1.0, 5.0, 2.0, 2.0])
+    np.testing.assert_allclose(f, [0.5, 0.2, 0.2, 0.1])
+    np.testing.assert_array_equal(N, [1, 2, 3, 4])
+
+
+def test_bad_input():
+    with pytest.raises(ValueError, match="same N particles"):
+        fragments.catalogue([1, 2], np.zeros((3, 3)), [1.0, 1.0], 1.0)
+    with pytest.raises(ValueError, match="link must be > 0"):
+        fragments.catalogue([1], np.zeros((1, 3)), [1.0], 1.0, link=0.0)
+
+
+def test_cli(tmp_path):
+    x = np.vstack([lattice(3, 3, 3, 1.0), lattice(2, 2, 2, 1.0, x0=6.0)])
+    lines = ["ITEM: TIMESTEP", "5", "ITEM: NUMBER OF ATOMS", str(len(x)), "ITEM: BOX BOUNDS ff ff ff",
+             "0 9", "0 9", "0 9", "ITEM: ATOMS id x y z"]
+    lines += [f"{k + 1} {p[0]} {p[1]} {p[2]}" for k, p in enumerate(x)]
+    p = tmp_path / "c.dump"
+    p.write_text("\n".join(lines) + "\n")
+    r = subprocess.run([sys.executable, "-m", "lammps_palpha.cli", "fragments", str(p), "--h", "1.3",
+                        "--mass", "2", "--plot", str(tmp_path / "cdf.png")], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert "2 fragments, largest 0.771429" in r.stdout    # 27 of 35 particles
+    assert (tmp_path / "cdf.png").stat().st_size > 1000
+    r = subprocess.run([sys.executable, "-m", "lammps_palpha.cli", "fragments", str(p), "--h", "1.3",
+                        "--mass", "2", "--damage", "f_dmg[1]"], capture_output=True, text=True)
+    assert r.returncode == 2 and "column 'f_dmg[1]' is not in this dump" in r.stderr
