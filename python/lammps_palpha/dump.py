@@ -38,6 +38,7 @@ class Frame:
     time: float | None                 # with dump_modify time yes, else None
     natoms: int
     box: np.ndarray                    # 3 x 2 (lo, hi), or 3 x 3 with tilt factors
+    boundary: list[str]                # per dimension as in the header, e.g. ["ff", "pp", "pp"]
     columns: list[str]                 # as in the file
     data: dict = field(repr=False)     # name -> array
 
@@ -49,11 +50,16 @@ class Frame:
     def __contains__(self, name: str) -> bool:
         return name in self.data
 
+    @property
+    def periodic(self) -> list[bool]:
+        """Per dimension: periodic (``pp`` in the header)."""
+        return [b == "pp" for b in self.boundary] if len(self.boundary) == 3 else [False] * 3
+
 
 def frames(path: str, columns: Sequence[str] | None = None, sort: bool = True) -> Iterator[Frame]:
     """Yield the frames of a text dump; with `columns`, keep only those (each must exist)."""
     with open(path) as f:
-        step, time, natoms, box = None, None, None, None
+        step, time, natoms, box, boundary = None, None, None, None, []
         for line in f:
             if line.startswith("ITEM: TIMESTEP"):
                 step = int(next(f).split()[0])
@@ -62,6 +68,7 @@ def frames(path: str, columns: Sequence[str] | None = None, sort: bool = True) -
             elif line.startswith("ITEM: NUMBER OF ATOMS"):
                 natoms = int(next(f))
             elif line.startswith("ITEM: BOX BOUNDS"):
+                boundary = [w for w in line.split()[3:] if w not in ("xy", "xz", "yz")]
                 box = np.array([[float(v) for v in next(f).split()] for _ in range(3)])
             elif line.startswith("ITEM: ATOMS"):
                 names = line.split()[2:]
@@ -76,7 +83,7 @@ def frames(path: str, columns: Sequence[str] | None = None, sort: bool = True) -
                 if sort and "id" in data and natoms:
                     order = np.argsort(data["id"], kind="stable")
                     data = {c: v[order] for c, v in data.items()}
-                fr = Frame(step, time, natoms, box, names, data)
+                fr = Frame(step, time, natoms, box, boundary, names, data)
                 if columns is not None:
                     fr.data = {c: fr[c] for c in columns}    # raises MissingColumn
                 yield fr

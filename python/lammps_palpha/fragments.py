@@ -56,10 +56,13 @@ def _find(parent, i):
 
 
 def catalogue(ids, x, mass, h, damage=None, v=None, link: float = 1.0, threshold: float = 1.0,
-              box=None) -> Catalogue:
+              lo=None, hi=None, periodic=(False, False, False)) -> Catalogue:
     """Fragments of N particles: ids (N,), positions x (N, 3), masses (N,), smoothing length h
-    (a number or (N,): the pair's h_ij is taken as the mean of the two), damage (N,) or None
-    (all intact), velocities (N, 3) or None. `box`: periodic lengths (3,) for cKDTree, or None."""
+    (a number or (N,): h_ij is the mean of the two, the pair style's default mixing; a scene
+    with pair_coeff I J h set otherwise needs the catalogue of compute sph/fragments), damage
+    (N,) or None (all intact), velocities (N, 3) or None. Periodic dimensions (`periodic`,
+    with the box `lo`, `hi`) link through the boundary by the minimum image. Pairs are
+    compared in r^2 < (link h_ij)^2, as the compute does."""
     ids = np.asarray(ids, dtype=np.int64)
     x = np.asarray(x, dtype=float)
     mass = np.asarray(mass, dtype=float)
@@ -72,18 +75,31 @@ def catalogue(ids, x, mass, h, damage=None, v=None, link: float = 1.0, threshold
     if not (link > 0):
         raise ValueError(f"link must be > 0, got {link}")
     intact = D < threshold
-    tree = cKDTree(x, boxsize=box)
     reach = link * hh.max()
-    pairs = tree.query_pairs(reach, output_type="ndarray")
+    per = np.asarray(periodic, dtype=bool)
+    if per.any() and (lo is None or hi is None):
+        raise ValueError("periodic dimensions need the box lo and hi")
+    # cKDTree wraps every dimension of `boxsize`: periodic ones get the box length, the others a
+    # length with a margin of more than the link distance, so that nothing links across them
+    xs = x.copy()
+    size = np.empty(3)
+    for k in range(3):
+        if per[k]:
+            size[k] = float(hi[k]) - float(lo[k])
+            xs[:, k] = np.mod(xs[:, k] - float(lo[k]), size[k])
+        else:
+            base = xs[:, k].min() - 2.0 * reach if n else 0.0
+            xs[:, k] -= base
+            size[k] = (xs[:, k].max() if n else 0.0) + 2.0 * reach
+    tree = cKDTree(xs, boxsize=size) if n else None
+    pairs = tree.query_pairs(reach, output_type="ndarray") if n else np.empty((0, 2), dtype=int)
     if len(pairs):
-        d = x[pairs[:, 0]] - x[pairs[:, 1]]
-        if box is not None:
-            b = np.asarray(box, dtype=float)
-            d -= b * np.round(d / b)
-        r = np.sqrt((d * d).sum(axis=1))
+        d = xs[pairs[:, 0]] - xs[pairs[:, 1]]
+        d[:, per] -= size[per] * np.round(d[:, per] / size[per])
+        r2 = (d * d).sum(axis=1)
         lk = link * 0.5 * (hh[pairs[:, 0]] + hh[pairs[:, 1]])
-        keep = r < lk
-        pairs, r = pairs[keep], r[keep]
+        keep = r2 < lk * lk
+        pairs, r = pairs[keep], r2[keep]    # compared as r^2, the order is the same
     else:
         r = np.empty(0)
     # intact-intact links: union-find, the root carrying the smallest id
@@ -125,14 +141,19 @@ def catalogue(ids, x, mass, h, damage=None, v=None, link: float = 1.0, threshold
 def catalogue_from_frame(frame, h, mass=None, damage: str | None = None, x_cols=("x", "y", "z"),
                          v_cols=("vx", "vy", "vz"), link: float = 1.0, threshold: float = 1.0) -> Catalogue:
     """Catalogue of one dump frame (lammps_palpha.dump.Frame). Columns are named: `damage`
-    (e.g. "f_dmg[1]" or "c_state[k]"), the positions `x_cols` (unwrapped ones, "xu" ..., for
-    periodic scenes) and velocities `v_cols` (used when present); `mass` a column name or a
-    number (one mass for all)."""
+    (e.g. "f_dmg[1]" or "c_state[k]"), the positions `x_cols` (wrapped ones, x y z: the
+    periodic dimensions of the dump header link through the boundary) and velocities `v_cols`
+    (used when present); `mass` a column name or a number (one mass for all). Centres of
+    mass are means of the given coordinates."""
     x = np.column_stack([frame[c] for c in x_cols])
     m = frame[mass] if isinstance(mass, str) else np.full(frame.natoms, float(mass if mass is not None else 1.0))
     v = np.column_stack([frame[c] for c in v_cols]) if all(c in frame for c in v_cols) else None
     D = frame[damage] if damage else None
-    return catalogue(frame["id"], x, m, h, damage=D, v=v, link=link, threshold=threshold)
+    per = frame.periodic
+    lo = frame.box[:, 0] if frame.box is not None else None
+    hi = frame.box[:, 1] if frame.box is not None else None
+    return catalogue(frame["id"], x, m, h, damage=D, v=v, link=link, threshold=threshold, lo=lo, hi=hi,
+                     periodic=per)
 
 
 def cumulative_distribution(masses, total=None):

@@ -166,8 +166,10 @@ run 260
 
 
 def test_full_damage_carries_no_tension(lammps, tmp_path, mat):
-    """After the stretch: fully damaged atoms have P >= 0 and a zero deviator in
-    the force; no state is NaN; the growth stopped (the global vector)."""
+    """After the stretch: fully damaged atoms carry no tension (P >= 0; the
+    deviator that acts, (1 - D) S, is zero by the history test's factor); no
+    state is NaN; the compute's damage column is the fix's; the growth stopped
+    (the global vector)."""
     text = bar(extra="compute st all sph/palpha/atom pressure damage von_mises\n"
                      "thermo_style custom step time f_dmg[1] f_dmg[2] f_dmg[3]\nthermo 100\n") + STRETCH + """
 run 800
@@ -193,7 +195,9 @@ def test_ranks_and_restart(lammps, tmp_path, mat):
     run N + restart + run N: bitwise."""
     d0, _ = run_in(lammps, tmp_path, "data", bar(damage="") + "write_data bar.data\n", mat)
     data = os.path.join(d0, "bar.data")
-    base = lambda: bar(create=f"read_data {data}", neigh="check no") + STRETCH
+    # dlimit 0.1: the time step follows the damage growth, and the restart must keep it
+    base = lambda: bar(create=f"read_data {data}", neigh="check no",
+                       damage="fix dmg all sph/damage seed 12345 dlimit 0.1") + STRETCH
     out = "write_dump all custom {name} id x vx f_dmg[1] f_dmg[2] f_dmg[4] modify sort id format float %.17g\n"
     res = {}
     for n in (1, 2, 4):
@@ -212,7 +216,7 @@ read_restart half.restart
 neighbor {0.4 * DX!r} bin
 neigh_modify every 1 delay 0 check no
 fix integrate all sph/palpha
-fix dmg all sph/damage seed 12345
+fix dmg all sph/damage seed 12345 dlimit 0.1
 run 150
 """ + out.format(name="c.dump")
     rc, log = lammps.run(cont, d, name="in.cont")
@@ -226,12 +230,13 @@ def test_no_damage_scene_bitwise_unchanged(lammps, tmp_path, mat):
     """A compressive scene never activates a flaw: with the fix it is bitwise the
     run without it (nothing else changes when no atom is damaged)."""
     comp = "velocity all ramp vx 150 -150 x -0.01 0.01 units box\n"
-    out = "run 200\nwrite_dump all custom o.dump id x vx modify sort id format float %.17g\n"
-    d1, _ = run_in(lammps, tmp_path, "with", bar() + comp + out, mat)
-    d2, _ = run_in(lammps, tmp_path, "without", bar(damage="") + comp + out, mat)
+    out = "run 200\nwrite_dump all custom o.dump id x vx {cols} modify sort id format float %.17g\n"
+    d1, _ = run_in(lammps, tmp_path, "with", bar() + comp + out.format(cols="f_dmg[1] f_dmg[4]"), mat)
+    d2, _ = run_in(lammps, tmp_path, "without", bar(damage="") + comp + out.format(cols=""), mat)
     a, b = dump.read(os.path.join(d1, "o.dump"))[0], dump.read(os.path.join(d2, "o.dump"))[0]
     for col in ("x", "vx"):
         assert np.array_equal(a[col], b[col])
+    assert np.all(a["f_dmg[4]"] == 0) and np.all(a["f_dmg[1]"] == 0)    # no flaw activated, no damage
 
 
 def test_porous_damage_follows_distension(lammps, tmp_path):
@@ -380,9 +385,10 @@ def test_spall_plane(lammps, tmp_path):
 def test_momentum_and_energy_with_damage(lammps, tmp_path, mat):
     """The stretched bar breaking (no external force): total momentum stays
     at round-off (1e-12 of sum |m v|), and kinetic + internal energy changes
-    by less than 1e-3 of the kinetic energy: the force and the energy equation
-    use the same damaged stresses, so damage takes no energy out of the books
-    (what remains is the integrator's O(dt^2) error)."""
+    by less than 3e-4 of the kinetic energy (measured 6.4e-5, the integrator's
+    O(dt^2) error; with the deviatoric work of the energy equation left
+    undamaged it is 3.8 times the kinetic energy): the force and the energy equation use the
+    same damaged stresses, so damage takes no energy out of the books."""
     out = "write_dump all custom {n}.dump id vx vy vz c_st modify sort id format float %.17g\n"
     text = (bar(extra="compute st all sph/palpha/atom e\n") + STRETCH + "run 0\n" + out.format(n="a")
             + "run 800\n" + out.format(n="b"))
@@ -395,4 +401,28 @@ def test_momentum_and_energy_with_damage(lammps, tmp_path, mat):
     assert np.all(np.abs(p_b - p_a) <= 1e-12 * scale)
     ke = lambda f: 0.5 * m * (f["vx"] ** 2 + f["vy"] ** 2 + f["vz"] ** 2).sum()
     E_a, E_b = ke(a) + m * a["c_st"].sum(), ke(b) + m * b["c_st"].sum()
-    assert abs(E_b - E_a) < 1e-3 * ke(a), (E_a, E_b, ke(a))
+    assert abs(E_b - E_a) < 3e-4 * ke(a), (E_a, E_b, ke(a))
+
+
+def test_atoms_created_later_get_flaws(lammps, tmp_path, mat):
+    """Atoms created between runs (create_atoms after the fix exists) start
+    undamaged, get their flaws at the next run, ascending and with the
+    statistics' scale, while the old atoms keep theirs."""
+    text = bar() + "run 0\n" + f"write_dump all custom a.dump id {FLAW_COLS} modify sort id format float %.17g\n" + f"""
+region extra block 105 115 0 4 0 4
+create_atoms 1 region extra
+run 0
+write_dump all custom b.dump id f_dmg[1] f_dmg[4] {FLAW_COLS} modify sort id format float %.17g
+"""
+    d, _ = run_in(lammps, tmp_path, "later", text, mat)
+    a, b = dump.read(os.path.join(d, "a.dump"))[0], dump.read(os.path.join(d, "b.dump"))[0]
+    n0 = len(a["id"])
+    assert len(b["id"]) == n0 + 10 * 4 * 4
+    fa = np.column_stack([a[f"f_dmg[{6 + k}]"] for k in range(NFLAW)])
+    fb = np.column_stack([b[f"f_dmg[{6 + k}]"] for k in range(NFLAW)])
+    assert np.array_equal(fb[:n0], fa)
+    new = fb[n0:]
+    assert np.all(np.diff(new, axis=1) > 0.0) and np.all(new[:, 0] > 0.0)
+    assert np.all(b["f_dmg[1]"][n0:] == 0.0) and np.all(b["f_dmg[4]"][n0:] == 0.0)
+    # k V eps_1^m is Exp(1): over 160 atoms its mean is 1 within 4 sigma (4/sqrt(160))
+    assert abs(np.mean(K_W * DX ** 3 * new[:, 0] ** M_W) - 1.0) < 4.0 / math.sqrt(len(new))

@@ -14,7 +14,10 @@ import pytest
 
 from lammps_palpha import dump
 
-DX, H = 2.0e-4, 2.6e-4
+# a power of two: the lattice positions (i + 1/2) DX are exact, so equidistant
+# neighbours are exactly equidistant and the tie rule is what decides
+DX = 2.0 ** -12
+H = 1.3 * DX
 M = 2700.0 / 1.275 * DX ** 3
 
 
@@ -95,7 +98,7 @@ def test_block_cut_by_damaged_plane(lammps, tmp_path):
     assert np.sum(atoms["f_dmg[1]"] == 1.0) == 100
     assert len(table) == 2
     check_accounting(atoms, table)
-    # layer 10 is 1 DX from layers 9 and 11: the tie goes to the smaller fragment ID (the left)
+    # layer 10 is exactly 1 DX from layers 9 and 11: the tie goes to the smaller fragment ID (the left)
     np.testing.assert_array_equal(table[:, 1], [1100, 900])
     # with link 2 (the kernel support 2h = 2.6 DX) the intact layers 9 and 11 link
     # across the damaged one: one fragment, as the pair forces between them are intact

@@ -89,7 +89,7 @@ TEST(DamageFlaws, CountBelowStrainMatchesKVepsM)
 {
   // over N particles the flaws below eps are Poisson(N k V eps^m) while
   // k V eps^m << NFLAW (the truncation at 16 flaws changes the mean by
-  // < 1e-7 of it at lambda = 5): within 4 standard deviations
+  // 5e-6 of it at lambda = 5, far below the 4-sigma band): within 4 standard deviations
   const int N = 20000;
   std::vector<std::vector<double>> all(N);
   for (int i = 0; i < N; ++i) all[i] = flaws_of(static_cast<unsigned long long>(i + 1));

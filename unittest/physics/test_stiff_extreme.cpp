@@ -6,6 +6,8 @@
 
 #include "host/material_io.h"
 #include "physics/alpha_solver_kernel.h"
+#include "physics/damage_kernel.h"
+#include "physics/strength_kernel.h"
 
 #include <gtest/gtest.h>
 
@@ -149,4 +151,43 @@ TEST(StiffExtreme, UnphysicalParametersAreRejectedAtSetup)
     const std::string err = io::material_from_pairs(kv, "al", "", 0, m);
     EXPECT_NE(err.find(b.needle), std::string::npos) << b.key << "=" << b.value << " gave: " << err;
   }
+}
+
+// Damage under extreme input (damage_kernel.h): a huge, a non-finite or a
+// vanishing strain, stress or rate never gives NaN, a negative damage, a
+// damage above 1, or tension in fully damaged material.
+TEST(StiffExtreme, DamageUnderExtremeInput)
+{
+  const double inf = HUGE_VAL, nan = std::nan("");
+  double fl[16];
+  ASSERT_EQ(weibull_flaws(WeibullParams{1e29, 9.0}, 1e-12, 1, 1, 16, fl), 16);
+  for (double eps : {0.0, 1e-300, 1e3, inf, -inf, nan}) {
+    const int n = active_flaws(fl, 16, 0, eps);
+    EXPECT_GE(n, 0);
+    EXPECT_LE(n, 16);
+    for (double dt : {0.0, 1e-30, 1e-9, 1.0, 1e30}) {
+      const double d = damage_step_cbrt(0.0, n, 16, 2000.0, 1e-4, dt);
+      EXPECT_TRUE(std::isfinite(d) && d >= 0.0 && d <= 1.0) << eps << " " << dt << " " << d;
+    }
+  }
+  // a wild strain from a fully damaged or an absurd stress state: 0, never NaN
+  for (double s1 : {1e30, inf, nan, -1e30})
+    for (double D : {0.0, 0.5, 1.0, nan})
+      for (double E : {0.0, 1e10, inf, nan}) {
+        const double eps = local_tensile_strain(s1, D, E);
+        // finite, or +inf for an infinite tension on a finite modulus (it activates every flaw)
+        EXPECT_TRUE(std::isfinite(eps) || (eps == inf && s1 == inf && D < 1.0 && E < inf)) << s1 << " " << D << " " << E;
+        EXPECT_GE(eps, 0.0);
+      }
+  // fully damaged: no tension at any pressure, compression untouched
+  for (double P : {-1e30, -1.0, -1e-300})
+    EXPECT_EQ(damaged_pressure(P, 1.0), 0.0);
+  EXPECT_EQ(damaged_pressure(1e30, 1.0), 1e30);
+  // porous damage at and beyond the ends of the crush curve
+  for (double ap : {1.0 - 1e-12, 1.0, 3.6, 3.6 + 1e-9, 100.0, nan}) {
+    const double dp = porous_damage(ap, 3.6);
+    EXPECT_TRUE(std::isfinite(dp) && dp >= 0.0 && dp <= 1.0) << ap;
+  }
+  EXPECT_EQ(total_damage(inf, 0.0), 1.0);
+  EXPECT_EQ(total_damage(-1.0, 0.0), 0.0);
 }

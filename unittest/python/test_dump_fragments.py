@@ -50,6 +50,7 @@ def test_reader_by_name_sorted_many_frames(tmp_path):
     np.testing.assert_array_equal(frs[0]["c_st[1]"], [10.0, 20.0, 30.0])
     np.testing.assert_array_equal(frs[1]["f_dmg[1]"], [1.0, 0.6])
     assert frs[0].box.shape == (3, 2)
+    assert frs[0].boundary == ["ff", "pp", "pp"] and frs[0].periodic == [False, True, True]
     sel = dump.read(str(p), columns=["id", "f_dmg[1]"])
     assert set(sel[0].data) == {"id", "f_dmg[1]"}
     with pytest.raises(dump.MissingColumn, match=r"column 'vx' is not in this dump \(it has: id, x, c_st\[1\], f_dmg\[1\]\)"):
@@ -97,7 +98,10 @@ def test_known_fragments():
 def test_periodic_box_links_across():
     x = np.array([[0.2, 0.5, 0.5], [9.9, 0.5, 0.5]])
     assert fragments.catalogue([1, 2], x, [1.0, 1.0], 1.0).n == 2
-    assert fragments.catalogue([1, 2], x, [1.0, 1.0], 1.0, box=[10.0, 10.0, 10.0]).n == 1
+    assert fragments.catalogue([1, 2], x, [1.0, 1.0], 1.0, lo=[0, 0, 0], hi=[10, 10, 10], periodic=(True, False, False)).n == 1
+    assert fragments.catalogue([1, 2], x, [1.0, 1.0], 1.0, lo=[0, 0, 0], hi=[10, 10, 10], periodic=(False, True, True)).n == 2
+    with pytest.raises(ValueError, match="need the box lo and hi"):
+        fragments.catalogue([1, 2], x, [1.0, 1.0], 1.0, periodic=(True, False, False))
 
 
 def test_cumulative_distribution():

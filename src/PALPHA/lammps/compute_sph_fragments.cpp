@@ -102,6 +102,12 @@ void ComputeSPHFragments::init()
   auto dfixes = modify->get_fix_by_style(palpha_glue::DAMAGE_STYLE);
   damage = dfixes.empty() ? nullptr : dynamic_cast<FixSPHDamage *>(dfixes.front());
   neighbor->add_request(this, NeighConst::REQ_FULL | NeighConst::REQ_OCCASIONAL);
+  found_step = -1;
+}
+
+void ComputeSPHFragments::setup()
+{
+  found_step = -1;
 }
 
 void ComputeSPHFragments::init_list(int /*id*/, NeighList *ptr)
@@ -126,7 +132,10 @@ void ComputeSPHFragments::unpack_forward_comm(int n, int first, double *buf)
 
 void ComputeSPHFragments::find()
 {
-  if (found_step == update->ntimestep) return;
+  // one search per step of a run (every output of the step sees the same
+  // atoms); between runs (write_dump, or after set, displace_atoms, ...) and
+  // after a run's setup (which may sort and migrate atoms) always a new one
+  if (update->whichflag != 0 && found_step == update->ntimestep) return;
   found_step = update->ntimestep;
   if (atom->nmax > nmax) {
     nmax = atom->nmax;

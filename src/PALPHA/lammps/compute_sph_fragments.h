@@ -32,6 +32,7 @@ class ComputeSPHFragments : public Compute {
   ~ComputeSPHFragments() override;
   void init() override;
   void init_list(int, class NeighList *) override;
+  void setup() override;
   void compute_peratom() override;
   void compute_vector() override;
   void compute_local() override;

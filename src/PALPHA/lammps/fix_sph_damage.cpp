@@ -95,6 +95,8 @@ FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
   extvector = -1;    // per entry: two counts (extensive), a mean (intensive)
   extlist = new int[3]{1, 1, 0};
   restart_peratom = 1;
+  restart_global = 1;     // the damage-rate bound of the last step (dlimit), for exact restarts
+  create_attribute = 1;   // atoms created later start undamaged, without flaws until the next init
   maxexchange = nflaw + NCOL_FIXED + 2;
 
   grow_arrays(atom->nmax);
@@ -164,9 +166,16 @@ void FixSPHDamage::init()
   const int *mask = atom->mask;
   for (int i = 0; i < atom->nlocal; ++i) {
     if (!(mask[i] & groupbit)) continue;
-    if (assigned[i] == 0.0) assign_flaws(i);
+    if (needs_flaws(i)) assign_flaws(i);
     update_acting(i);
   }
+}
+
+// never assigned, or assigned while its material had no flaws and it has now
+bool FixSPHDamage::needs_flaws(int i) const
+{
+  return assigned[i] == NOT_ASSIGNED ||
+      (assigned[i] == NO_FLAWS && pinfo->types[atom->type[i]].mat.weibull.k > 0.0);
 }
 
 /* ----------------------------------------------------------------------
@@ -178,8 +187,10 @@ void FixSPHDamage::assign_flaws(int i)
   const palpha::WeibullParams &w = pinfo->types[atom->type[i]].mat.weibull;
   double *fl = out[i] + NCOL_FIXED;
   for (int l = 0; l < nflaw; ++l) fl[l] = 0.0;
-  assigned[i] = 1.0;
+  out[i][C_NACT] = 0.0;
+  assigned[i] = NO_FLAWS;
   if (!(w.k > 0.0)) return;    // no flaws: this material takes porous damage only
+  assigned[i] = WEIBULL;
   const double mass = atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
   const double rho = state->field(F::RHO)[i];
   if (palpha::weibull_flaws(w, mass / rho, seed, static_cast<unsigned long long>(atom->tag[i]), nflaw, fl) != nflaw)
@@ -210,7 +221,7 @@ void FixSPHDamage::update_atom(int i, double dt)
 {
   const int t = atom->type[i];
   const palpha::Material &m = pinfo->types[t].mat;
-  if (m.weibull.k > 0.0) {
+  if (assigned[i] == WEIBULL) {
     const double D = dact[i];
     const double P = state->field(F::PRESS)[i];
     const double rho = state->field(F::RHO)[i];
@@ -249,7 +260,7 @@ void FixSPHDamage::final_integrate()
   rate_max = 0.0;
   for (int i = 0; i < nlocal; ++i) {
     if (!(mask[i] & groupbit)) continue;
-    if (assigned[i] == 0.0) assign_flaws(i);    // created during the run
+    if (needs_flaws(i)) assign_flaws(i);    // created during the run
     update_atom(i, dt);
   }
 }
@@ -257,6 +268,33 @@ void FixSPHDamage::final_integrate()
 double FixSPHDamage::local_dt_limit() const
 {
   return (dlimit > 0.0 && rate_max > 0.0) ? dlimit / rate_max : palpha::P_HUGE;
+}
+
+/* ----------------------------------------------------------------------
+   global restart: the largest growth rate of the last step (all ranks), so
+   that the first step after read_restart has the limit the uninterrupted
+   run had (the global limit is the minimum over ranks of dlimit/rate_max)
+------------------------------------------------------------------------- */
+
+void FixSPHDamage::write_restart(FILE *fp)
+{
+  double all = 0.0;
+  MPI_Allreduce(&rate_max, &all, 1, MPI_DOUBLE, MPI_MAX, world);
+  if (comm->me == 0) {
+    const double list[3] = {static_cast<double>(RESTART_VERSION), static_cast<double>(nflaw), all};
+    const int size = 3 * sizeof(double);
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(list, sizeof(double), 3, fp);
+  }
+}
+
+void FixSPHDamage::restart(char *buf)
+{
+  const double *list = reinterpret_cast<const double *>(buf);
+  if (static_cast<int>(list[0]) != RESTART_VERSION)
+    error->all(FLERR, "Fix sph/damage: restart record version {} (this plugin reads {})",
+               static_cast<int>(list[0]), RESTART_VERSION);
+  rate_max = list[2];
 }
 
 /* ----------------------------------------------------------------------

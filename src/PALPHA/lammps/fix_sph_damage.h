@@ -48,6 +48,8 @@ class FixSPHDamage : public Fix {
   int size_restart(int) override;
   int maxsize_restart() override;
   double memory_usage() override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
 
   // the damage that acts, D = min(1, D_t + D_p), of owned atoms; the pair
   // fills the ghost entries in its forward communication
@@ -59,6 +61,8 @@ class FixSPHDamage : public Fix {
   // per-atom output columns (doc page)
   enum Column { C_D = 0, C_DT, C_DP, C_NACT, C_STRAIN, NCOL_FIXED };
   static constexpr int RESTART_VERSION = 1;
+  // what `assigned` holds
+  static constexpr double NOT_ASSIGNED = 0.0, WEIBULL = 1.0, NO_FLAWS = 2.0;
 
  private:
   int nflaw;                   // flaws per atom (the cap)
@@ -67,7 +71,7 @@ class FixSPHDamage : public Fix {
   double dlimit;               // keyword dlimit: largest growth of D^(1/3) per step (0: no limit)
   double rate_max;             // largest d(D^(1/3))/dt of an atom still below its cap (this rank)
   double *dcbrt;               // D_t^{1/3}
-  double *assigned;            // 1 once the atom has its flaws
+  double *assigned;            // NOT_ASSIGNED, WEIBULL (has its flaws) or NO_FLAWS (material without)
   double *dact;                // D that acts (owned and ghost)
   double **out;                // per-atom state and output: NCOL_FIXED columns, then the nflaw
                                //   activation strains (ascending)
@@ -75,6 +79,7 @@ class FixSPHDamage : public Fix {
   const palpha_glue::PairInfo *pinfo;
 
   void find_state();
+  bool needs_flaws(int i) const;
   void assign_flaws(int i);
   void update_acting(int i);
   void update_atom(int i, double dt);

@@ -17,8 +17,6 @@
 
 #include "fix_sph_palpha.h"
 
-#include "fix_sph_damage.h"
-
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
@@ -688,7 +686,8 @@ double FixSPHPalpha::compute_dt()
 /* ----------------------------------------------------------------------
    global vector: 1 dt of the next step, 2-5 the signal, density, energy and
    alpha limits (0 when absent), 6 which one binds (Binding), 7 the atom ID
-   that sets the binding density or energy limit (0 otherwise)
+   that sets the binding density or energy limit (0 otherwise), 8 the
+   damage-growth limit of fix sph/damage (0 when absent)
 ------------------------------------------------------------------------- */
 
 double FixSPHPalpha::compute_vector(int n)

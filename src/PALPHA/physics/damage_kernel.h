@@ -78,9 +78,11 @@ PALPHA_INLINE int active_flaws(const double *eps_flaw, int n, int n_old, double 
   return a;
 }
 
-// Young's modulus from the bulk and shear moduli, E = 9 K mu / (3 K + mu);
-// K alone (mu = 0) gives E = 3 K (the zero-Poisson limit of a fluid-like matrix
-// is not meaningful, so the callers pass K > 0).
+// Young's modulus from the bulk and shear moduli, E = 9 K mu / (3 K + mu).
+// Without a shear modulus (mu = 0) the function returns E = 3 K, the modulus
+// of a Poisson ratio of 0: then sigma/E is the linear strain of hydrostatic
+// tension, P/(3K) (the mu -> 0 limit of the formula, E -> 0, would make any
+// tension an infinite strain).
 PALPHA_INLINE double youngs_modulus(double K, double mu)
 {
   return mu > 0.0 ? 9.0 * K * mu / (3.0 * K + mu) : 3.0 * K;
@@ -93,7 +95,8 @@ PALPHA_INLINE double youngs_modulus(double K, double mu)
 PALPHA_INLINE double local_tensile_strain(double sigma1, double D, double E)
 {
   if (!(sigma1 > 0.0) || !(E > 0.0) || !(D < 1.0)) return 0.0;
-  return sigma1 / ((1.0 - D) * E);
+  const double eps = sigma1 / ((1.0 - D) * E);
+  return eps == eps ? eps : 0.0;    // inf/inf: no information, no NaN
 }
 
 // Crack growth speed c_g = 0.4 c_L (Benz & Asphaug 1994, after Lawn & Wilshaw).
@@ -129,7 +132,7 @@ PALPHA_INLINE double porous_damage(double alpha_p, double alpha0)
 {
   if (!(alpha0 > 1.0)) return 0.0;
   const double d = 1.0 - (alpha_p - 1.0) / (alpha0 - 1.0);
-  return d < 0.0 ? 0.0 : (d > 1.0 ? 1.0 : d);
+  return !(d > 0.0) ? 0.0 : (d > 1.0 ? 1.0 : d);    // NaN (no state): no damage
 }
 
 // The damage that acts: tensile and porous damage added, at most 1.
