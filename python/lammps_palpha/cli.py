@@ -17,6 +17,9 @@
         fragment catalogue of one frame of a LAMMPS text dump (columns by name: id, x, y, z,
         optional vx vy vz and the damage column), the largest-remnant fraction, and the
         cumulative mass distribution N(>m) as a log-log plot (lammps_palpha.fragments)
+    lammps-palpha crush-scatter DUMP FILE NAME --pressure COL --alpha COL --plot PNG [--frame K]
+        every particle's (P, alpha) of one dump frame over the crush curve of the material,
+        on the curve (loading) and off it (elastic, unloaded) marked
 
 Errors print "lammps-palpha: error: ..." and exit with status 2. When the
 reader of the output goes away (`lammps-palpha eos ... | head`), the command
@@ -185,6 +188,27 @@ def cmd_fragments(args):
     return 0
 
 
+def cmd_crush_scatter(args):
+    from . import dump, plots
+    m = lp.load_material(args.file, args.name)
+    if m.crush == "none":
+        raise ValueError(f"material '{args.name}' has crush none: no crush curve to plot over")
+    frames = dump.read(args.dump)
+    if not frames:
+        raise ValueError(f"{args.dump}: no frames")
+    try:
+        fr = frames[args.frame]
+        P, a = fr[args.pressure], fr[args.alpha]
+    except IndexError:
+        raise ValueError(f"--frame {args.frame}: the dump has {len(frames)} frames") from None
+    except dump.MissingColumn as err:
+        raise ValueError(str(err)) from None
+    load, other = plots.plot_crush_scatter(m, P, a, args.plot, title=f"{os.path.basename(args.dump)}, step {fr.step}")
+    print(f"# step {fr.step}: {load} particles on the crush curve, {other} off it (elastic, unloaded or "
+          f"compacted); wrote {args.plot}")
+    return 0
+
+
 def _parser():
     p = argparse.ArgumentParser(prog="lammps-palpha", description=__doc__.splitlines()[0])
     sub = p.add_subparsers(dest="cmd", required=True)
@@ -218,6 +242,15 @@ def _parser():
     s.add_argument("--top", type=int, default=10, help="rows of the table to print (default 10)")
     s.add_argument("--plot", default=None, help="write the log-log N(>m) plot to this PNG")
     s.set_defaults(fn=cmd_fragments)
+    s = sub.add_parser("crush-scatter", help="particle (P, alpha) of a dump frame over the crush curve")
+    s.add_argument("dump", help="LAMMPS text dump with a pressure and a distension column")
+    s.add_argument("file", help="material file (a bare name is looked up in the bundled potentials)")
+    s.add_argument("name", help="material name")
+    s.add_argument("--pressure", required=True, help="name of the pressure column (e.g. c_state[1])")
+    s.add_argument("--alpha", required=True, help="name of the distension column (e.g. c_state[2])")
+    s.add_argument("--frame", type=int, default=-1, help="frame index (default -1, the last)")
+    s.add_argument("--plot", required=True, help="PNG to write")
+    s.set_defaults(fn=cmd_crush_scatter)
     return p
 
 

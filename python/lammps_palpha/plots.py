@@ -308,3 +308,40 @@ def write_all(mat, outdir, piston=None):
         plot_hugoniot(mat, path, piston=piston)
         out.append(path)
     return out
+
+
+def crush_loading(mat, P, alpha, tol=1e-3):
+    """Which particle states (P, alpha) sit on the plastic crush curve, i.e. are compacting
+    now (loading): P above the elastic limit and alpha within tol * (alpha0 - 1) of
+    alpha_c(P). The others are elastic (P below the elastic limit), unloaded (below the
+    curve: compacted further at a higher pressure than they carry now) or fully compacted."""
+    P = np.asarray(P, dtype=float)
+    alpha = np.asarray(alpha, dtype=float)
+    a0 = mat.params["alpha0"]
+    on = np.abs(alpha - lp.crush_curve(mat, P)) <= tol * (a0 - 1.0)
+    return on & (P > mat.params["P_e"]) & (alpha > 1.0 + tol * (a0 - 1.0))
+
+
+def plot_crush_scatter(mat, P, alpha, path, title=None, tol=1e-3):
+    """Every particle's (P, alpha) over the theoretical crush curve: on the curve (loading,
+    crush_loading) and off it (elastic, unloaded, compacted) in two colours. Returns the
+    counts (loading, other)."""
+    P = np.asarray(P, dtype=float)
+    alpha = np.asarray(alpha, dtype=float)
+    load = crush_loading(mat, P, alpha, tol)
+    p = mat.params
+    Pmax = max(1.25 * p["P_s"], float(np.nanmax(P)) if P.size else 0.0)
+    Pc = np.linspace(min(0.0, float(np.nanmin(P)) if P.size else 0.0), Pmax, 1500)
+    fig, ax = plt.subplots(figsize=(6, 4.2))
+    ax.plot(Pc / 1e6, lp.virgin_alpha(mat, np.maximum(Pc, 0.0)), "k-", lw=1.2, label="first loading (crush curve)")
+    ax.scatter(P[~load] / 1e6, alpha[~load], s=6, c="tab:blue", alpha=0.6,
+               label=f"off the curve: elastic, unloaded, compacted ({int((~load).sum())})")
+    ax.scatter(P[load] / 1e6, alpha[load], s=6, c="tab:red", alpha=0.8, label=f"on the crush curve ({int(load.sum())})")
+    ax.set_xlabel("P (MPa)")
+    ax.set_ylabel("distension alpha")
+    ax.set_title(title or "particle states over the crush curve")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return int(load.sum()), int((~load).sum())

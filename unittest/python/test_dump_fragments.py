@@ -132,3 +132,47 @@ def test_cli(tmp_path):
     r = subprocess.run([sys.executable, "-m", "lammps_palpha.cli", "fragments", str(p), "--h", "1.3",
                         "--mass", "2", "--damage", "f_dmg[1]"], capture_output=True, text=True)
     assert r.returncode == 2 and "column 'f_dmg[1]' is not in this dump" in r.stderr
+
+
+def test_crush_scatter_classifies_states(tmp_path):
+    """States built from the model's own branches (independent of the LAMMPS
+    run): on the crush curve (alpha = alpha_c(P), P_e < P < P_s) = loading;
+    unloaded from a higher pressure (elastic_alpha from a smaller alpha_p),
+    elastic below P_e and fully compacted = not."""
+    import lammps_palpha as lp
+    from lammps_palpha import plots
+    m = lp.load_material("porous.palpha", "porous_aluminium")
+    Pe, Ps = m["P_e"], m["P_s"]
+    P_load = np.linspace(Pe * 1.05, Ps * 0.95, 20)
+    a_load = lp.crush_curve(m, P_load)
+    a_p = lp.crush_curve(m, np.full(10, 0.9 * Ps))          # compacted at 0.9 P_s ...
+    P_un = np.linspace(0.2 * Ps, 0.6 * Ps, 10)               # ... then unloaded
+    a_un = lp.elastic_alpha(m, a_p, P_un)
+    P_el = np.linspace(0.0, 0.9 * Pe, 5)
+    a_el = lp.virgin_alpha(m, P_el)
+    P_c, a_c = np.full(5, 2.0 * Ps), np.ones(5)
+    P = np.concatenate([P_load, P_un, P_el, P_c])
+    a = np.concatenate([a_load, a_un, a_el, a_c])
+    mask = plots.crush_loading(m, P, a)
+    np.testing.assert_array_equal(mask, [True] * 20 + [False] * 20)
+    load, other = plots.plot_crush_scatter(m, P, a, str(tmp_path / "s.png"))
+    assert (load, other) == (20, 20) and (tmp_path / "s.png").stat().st_size > 1000
+
+
+def test_crush_scatter_cli(tmp_path):
+    import lammps_palpha as lp
+    m = lp.load_material("porous.palpha", "porous_aluminium")
+    P = np.array([0.5 * m["P_e"], 2.0 * m["P_e"], 4.0 * m["P_e"], 2.0 * m["P_s"]])
+    a = np.array([lp.virgin_alpha(m, P[0]), lp.crush_curve(m, P[1]), lp.crush_curve(m, P[2]), 1.0])
+    lines = ["ITEM: TIMESTEP", "7", "ITEM: NUMBER OF ATOMS", "4", "ITEM: BOX BOUNDS ff ff ff", "0 1", "0 1", "0 1",
+             "ITEM: ATOMS id x c_state[1] c_state[2]"] + [f"{k + 1} 0.5 {float(P[k])!r} {float(a[k])!r}" for k in range(4)]
+    p = tmp_path / "s.dump"
+    p.write_text("\n".join(lines) + "\n")
+    cmd = [sys.executable, "-m", "lammps_palpha.cli", "crush-scatter", str(p), "porous.palpha", "porous_aluminium",
+           "--pressure", "c_state[1]", "--alpha", "c_state[2]", "--plot", str(tmp_path / "s.png")]
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert "2 particles on the crush curve, 2 off it" in r.stdout
+    r = subprocess.run(cmd[:-4] + ["--alpha", "c_state[3]", "--plot", str(tmp_path / "s.png")], capture_output=True,
+                       text=True)
+    assert r.returncode == 2 and "column 'c_state[3]' is not in this dump" in r.stderr
