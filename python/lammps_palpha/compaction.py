@@ -131,9 +131,9 @@ class CompactionResult:
                 f"largest {100 * worst:.2f} % (limit {100 * limit:.0f} %)")
 
 
-def analyse(dumps: list[str], dx: float, material=None) -> CompactionResult:
+def analyse(dumps: list[str], dx: float, material=None, piston_speed: float = PISTON_SPEED) -> CompactionResult:
     mat = material or lp.load_material("porous.palpha", "porous_aluminium")
-    ref = lp.hugoniot(mat, PISTON_SPEED)
+    ref = lp.hugoniot(mat, piston_speed)
     a_mid = 0.5 * (ref.precursor.alpha + ref.shock.alpha)
     p_mid = 0.5 * ref.precursor.P
     snaps = sorted((read_dump(p) for p in dumps), key=lambda d: d["time"])
@@ -197,7 +197,9 @@ def run(workdir: str, dx: float = 1.0e-4, closure: str = "newton", nprocs: int =
     if p.returncode != 0:
         raise RuntimeError(f"LAMMPS failed ({' '.join(cmd)}):\n{log[-3000:]}")
     dumps = glob.glob(os.path.join(workdir, "profile.*.dump"))
-    return analyse(dumps, dx), wall, log
+    # the piston speed of the run (the example's variable up), for the reference
+    up = float((extra_vars or {}).get("up", PISTON_SPEED))
+    return analyse(dumps, dx, piston_speed=up), wall, log
 
 
 def failed_solves(log: str) -> int:

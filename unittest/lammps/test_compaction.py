@@ -64,3 +64,20 @@ def test_other_closures_within_one_percent(tmp_path, closure):
     for key, err in res.errors().items():
         assert abs(err) < 0.01, (closure, key, err, res.verdict())
     assert compaction.failed_solves(log) == 0
+
+
+def test_partial_compaction_converges(tmp_path):
+    """A 100 m/s piston: alpha stays 1.145 behind the wave (lp.hugoniot), the
+    partial-compaction regime. The plateau window holds only ~14 particles
+    across at dx = 0.2 mm, so the plateau error is large there (measured
+    -12.6 %) and must shrink when dx halves (measured -7.4 %: by 1.7x; bound
+    1.4x); the shock speed within 2.5 % at 0.1 mm (measured +1.8 %: the front
+    is a few h wide in a compacted region 28 particles long at 3.5 us); the
+    reference really is partial (alpha > 1.1 behind the shock)."""
+    res = {dx: compaction.run(str(tmp_path / f"u100_{dx:g}"), dx=dx, extra_vars={"up": 100.0})[0]
+           for dx in (2.0e-4, 1.0e-4)}
+    assert res[1.0e-4].reference.shock.alpha > 1.1
+    e2, e1 = res[2.0e-4].errors(), res[1.0e-4].errors()
+    assert abs(e1["plateau pressure"]) * 1.4 < abs(e2["plateau pressure"]), (e1, e2)
+    assert abs(e1["shock speed"]) < 0.025, e1
+    assert abs(e1["precursor speed"]) < 0.01, e1
