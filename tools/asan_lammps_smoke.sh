@@ -145,4 +145,15 @@ check "damage-gk-2ranks" "$VENV/bin/mpiexec" -n 2 "$LMP" -in in.damage_gk -log n
 sed -e 's/fix dmg all sph\/damage seed 5$/fix dmg all sph\/damage seed 5 growth grady-kipp/' \
     -e 's/dmg.restart/dmg_gk.restart/' in.damage2 > in.damage2_gk
 check "damage-gk-restart" "$VENV/bin/mpiexec" -n 2 "$LMP" -in in.damage2_gk -log none -nocite
+# per-atom h: the example with every pair option on 2 ranks (size list, rebuild
+# trigger, h sent to ghosts), and the damage bar with fragments through a restart
+check "example-hvar-2ranks" "$VENV/bin/mpiexec" -n 2 "$LMP" -in "$EX" -var dx 2e-4 \
+    -var popts "h variable h_max 4e-4 correction yes balsara yes" -var out pv -log none -nocite
+sed -e 's/^atom_style atomic/atom_style sphere/' -e 's/^mass 1 2.7e-9/set type 1 mass 2.7e-9/' \
+    -e 's/^pair_style sph\/tillotson\/palpha porosity none/pair_style sph\/tillotson\/palpha porosity none h variable h_max 2e-4/' \
+    -e 's/dmg.restart/dmg_hv.restart/' in.damage > in.damage_hv
+grep -q "h variable" in.damage_hv && grep -q "atom_style sphere" in.damage_hv || { echo "asan smoke: damage-hvar input not built"; exit 1; }
+check "damage-hvar-2ranks" "$VENV/bin/mpiexec" -n 2 "$LMP" -in in.damage_hv -log none -nocite
+sed -e 's/dmg.restart/dmg_hv.restart/' in.damage2 > in.damage2_hv
+check "damage-hvar-restart" "$VENV/bin/mpiexec" -n 2 "$LMP" -in in.damage2_hv -log none -nocite
 echo "asan smoke: all passed"

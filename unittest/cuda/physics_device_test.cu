@@ -12,6 +12,7 @@
 #include "physics/damage_kernel.h"
 #include "physics/kernel_correction_kernel.h"
 #include "physics/particle_eos_kernel.h"
+#include "physics/smoothing_length_kernel.h"
 #include "physics/sph_kernel.h"
 #include "physics/sph_pair_kernel.h"
 #include "physics/sph_step_kernel.h"
@@ -23,7 +24,7 @@
 
 using namespace palpha;
 
-constexpr int NOUT = 72;
+constexpr int NOUT = 74;
 
 __host__ __device__ void evaluate_all(const Material &m, double rho, double e, double *o)
 {
@@ -144,6 +145,10 @@ __host__ __device__ void evaluate_all(const Material &m, double rho, double e, d
                           CRACK_SPEED_FACTOR * pi.c * 1e-9);
   o[70] = cs.n + cs.a3 * 1e18 + en;
   o[71] = grady_kipp_rate_cbrt(cs.n, CRACK_SPEED_FACTOR * pi.c, 1e-12) + grady_kipp_damage(cs.a3, 1e-12);
+  // per-atom h (smoothing_length_kernel.h): the law in 2 and 3 dimensions, the pair length, the drift
+  const double K3 = smoothing_length_constant(3, 1.3e-4, m.eos.rho0), K2 = smoothing_length_constant_eta(2, 1.3, 2.7e-5);
+  o[72] = smoothing_length(3, K3, rho, 1e-5, 2e-4) + smoothing_length(2, K2, rho, 0.0, 1.0);
+  o[73] = pair_smoothing_length(o[72], 1.3e-4) + neighbour_drift(1e-6 * e, 2e-6, -3e-6, o[72], 1.3e-4);
 }
 
 __global__ void kernel(Material m, const double *rho, const double *e, double *out, int n)

@@ -117,6 +117,20 @@ run {n}
     return read_dump(os.path.join(full, "full.dump")), read_dump(os.path.join(split, "cont.dump"))
 
 
+def thermo_rows(log):
+    """All rows of the thermo tables of a log, as an array (one table layout)."""
+    rows, on = [], False
+    for line in log.splitlines():
+        if line.strip().startswith("Step"):
+            on = True
+            continue
+        if line.startswith("Loop"):
+            on = False
+        if on:
+            rows.append([float(x) for x in line.split()])
+    return np.array(rows)
+
+
 def last_thermo(log, keys):
     """Values of the last thermo line whose header contains `keys`."""
     lines = log.splitlines()

@@ -81,3 +81,42 @@ def test_partial_compaction_converges(tmp_path):
     assert abs(e1["plateau pressure"]) * 1.4 < abs(e2["plateau pressure"]), (e1, e2)
     assert abs(e1["shock speed"]) < 0.025, e1
     assert abs(e1["precursor speed"]) < 0.01, e1
+
+
+@pytest.fixture(scope="module")
+def variable_runs(tmp_path_factory):
+    out = {}
+    for dx in (1.0e-4, 5.0e-5):
+        d = tmp_path_factory.mktemp(f"compaction_vh_{dx:g}")
+        out[dx] = compaction.run(str(d), dx=dx, extra_vars={"popts": f"h variable h_max {2.0 * dx!r}"})
+    return out
+
+
+def test_variable_h_within_one_percent(variable_runs):
+    """The same scene with per-atom h (pair keyword h variable): h follows the
+    compaction (h = 1.3 dx (rho_0/rho)^(1/3): 0.92 of the virgin h behind the
+    shock) and every quantity stays in the 1 % band at the default resolution.
+    Measured (tier 1): shock +0.27 %, plateau -0.37 %, density -0.01 %,
+    precursor -0.75 % (fixed h: +0.27, +0.53, +0.01, -0.72 %)."""
+    res, _, log = variable_runs[1.0e-4]
+    assert "h variable (h_min 0 m, h_max 0.0002 m, h_init type)" in log
+    for key, err in res.errors().items():
+        assert abs(err) < 0.01, (key, err, res.verdict())
+    assert compaction.failed_solves(log) == 0
+
+
+def test_variable_h_plateau_converges(variable_runs, runs):
+    """With h fixed the plateau pressure error grows with resolution (+0.53 %
+    at 0.1 mm, +0.93 % at 0.05 mm; -1.17 % at 0.2 mm): behind the shock the
+    compacted lattice has h/spacing = 1.3 x 1.275^(1/3), a normalisation bias
+    of uncorrected SPH that does not shrink with dx at fixed h/dx. With h
+    variable h/spacing stays 1.3 and the error converges: -1.10, -0.37,
+    +0.04 % at 0.2, 0.1, 0.05 mm (doc/lammps/validation.md). Bounds: the fine
+    error at most half the default one, and below the fixed-h error there."""
+    e1 = variable_runs[1.0e-4][0].errors()["plateau pressure"]
+    e2 = variable_runs[5.0e-5][0].errors()["plateau pressure"]
+    fixed2 = runs[5.0e-5][0].errors()["plateau pressure"]
+    assert abs(e2) < 0.5 * abs(e1), (e1, e2)
+    assert abs(e2) < abs(fixed2), (e2, fixed2)
+    for key, err in variable_runs[5.0e-5][0].errors().items():
+        assert abs(err) < 0.01, (key, err)

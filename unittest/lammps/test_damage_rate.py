@@ -31,7 +31,7 @@ import os
 import numpy as np
 import pytest
 
-from conftest import POTENTIALS
+from conftest import POTENTIALS, thermo_rows
 
 K_W, M_W = 4.0e35, 9.0       # Weibull k (m^-3) and m of the bundled basalt (potentials/solids.palpha)
 DX, H, N = 1.0e-4, 1.3e-4, 8
@@ -91,19 +91,6 @@ thermo_modify format float %.15g
 thermo 1
 run {nsteps}
 """
-
-
-def thermo_rows(log):
-    rows, on = [], False
-    for line in log.splitlines():
-        if line.strip().startswith("Step"):
-            on = True
-            continue
-        if line.startswith("Loop"):
-            on = False
-        if on:
-            rows.append([float(x) for x in line.split()])
-    return np.array(rows)
 
 
 def expected_damage(P_u, rho, c, dt):

@@ -62,6 +62,14 @@ write_dump all custom p2.dump id x vx c_st[1] c_st[2] modify sort id time yes fo
 """
 
 
+def variable_h(text):
+    """BAR with per-atom h (the strength tests rerun with h variable, issue 10):
+    atom_style sphere, per-atom mass, h_max 1.5 h."""
+    text = text.replace("atom_style atomic", "atom_style sphere").replace("mass 1 $(", "set type 1 mass $(")
+    return text.replace("pair_style sph/tillotson/palpha porosity none",
+                        "pair_style sph/tillotson/palpha porosity none h variable h_max $(1.95*v_dx)")
+
+
 def profile(path, dx):
     d = read_dump(str(path))
     layer = np.round(d["x"] / dx - 0.5).astype(int)
@@ -76,14 +84,15 @@ def front(xs, v, level):
     return xs[i] + (level - v[i]) * (xs[i + 1] - xs[i]) / (v[i + 1] - v[i])
 
 
-def test_elastic_wave_speed_and_amplitude(lammps, tmp_path):
+@pytest.mark.parametrize("hmode", ["fixed", "variable"])
+def test_elastic_wave_speed_and_amplitude(lammps, tmp_path, hmode):
     # A piston at 2 m/s into aluminium with a shear modulus and no yield:
     # one elastic wave at c_L = sqrt((K + 4 mu/3)/rho0) carrying
-    # sigma_xx = -rho0 c_L u_p (uniaxial strain).
+    # sigma_xx = -rho0 c_L u_p (uniaxial strain). The same bands with per-atom h.
     material(tmp_path / "al.palpha")
     up, dx = 2.0, 1.0e-4
-    rc, log = lammps.run(BAR.format(dx=dx, n=300, rho0=RHO0, name="al_strong", up=up, t1=1.5e-6, t2=3.0e-6),
-                         str(tmp_path))
+    text = BAR.format(dx=dx, n=300, rho0=RHO0, name="al_strong", up=up, t1=1.5e-6, t2=3.0e-6)
+    rc, log = lammps.run(variable_h(text) if hmode == "variable" else text, str(tmp_path))
     assert rc == 0, log[-3000:]
     assert "strength yes" in log and "shear modulus 2.6e+10 Pa, yield none (elastic)" in log
     t1, x1, v1, _ = profile(tmp_path / "p1.dump", dx)
@@ -234,7 +243,8 @@ def strength_hugoniot(up, Y0, path):
     return dict(S1=h.precursor.P, u1=h.precursor.u, U1=h.precursor.U, S2=h.shock.P, U2=h.shock.U)
 
 
-def test_elastic_plastic_two_wave_structure(lammps, tmp_path):
+@pytest.mark.parametrize("hmode", ["fixed", "variable"])
+def test_elastic_plastic_two_wave_structure(lammps, tmp_path, hmode):
     # 100 m/s into aluminium with von Mises Y0 = 276 MPa: an elastic
     # precursor at the Hugoniot elastic limit, sigma_HEL ~ Y0 (K + 4 mu/3)/(2 mu),
     # then a slower plastic wave to the piston state. A planar 2 x 2
@@ -244,7 +254,7 @@ def test_elastic_plastic_two_wave_structure(lammps, tmp_path):
     text = BAR.format(dx=dx, n=600, rho0=RHO0, name="al_strong", up=up, t1=4.0e-6, t2=8.0e-6)
     text = text.replace("region box block 0 600 0 4 0 4", "region box block 0 600 0 2 0 2")
     text = text.replace("region pist block 0 10 0 4 0 4", "region pist block 0 10 0 2 0 2")
-    rc, log = lammps.run(text, str(tmp_path))
+    rc, log = lammps.run(variable_h(text) if hmode == "variable" else text, str(tmp_path))
     assert rc == 0, log[-3000:]
     ref = strength_hugoniot(up, Y0, tmp_path / "al.palpha")
     hel_linear = Y0 * (A + 4.0 * MU / 3.0) / (2.0 * MU)

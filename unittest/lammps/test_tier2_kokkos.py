@@ -92,3 +92,26 @@ def test_damage_and_fragments_with_kokkos_suffix(lammps, tmp_path):
         # the dumps print 10 digits; the same host code on the same decomposition
         np.testing.assert_allclose(a[col], b[col], rtol=1e-8, atol=1e-8 * np.max(np.abs(a[col])), err_msg=col)
     assert np.sum(a["f_dmg[1]"] >= 1.0) > 50
+
+
+def test_variable_h_with_kokkos_suffix(lammps, tmp_path):
+    # per-atom h under KOKKOS (atom_style sphere/kk: the radius carries h into
+    # the host size list of our CPU pair; the fix's rebuild trigger works there);
+    # the state is private to the fix under KOKKOS: read through the compute
+    from test_variable_h import bar
+    from conftest import read_dump
+    cols = ("x", "vx", "c_st[1]", "c_st[2]", "c_st[3]", "c_st[4]")
+    dump = ("compute st all sph/palpha/atom rho e alpha h\nrun 300\nwrite_dump all custom end.dump id "
+            + " ".join(cols) + " modify sort id format float %.17g\n")
+    out = {}
+    for label, args in (("plain", ()), ("kk", ("-k", "on", "t", "1", "-sf", "kk"))):
+        rc, log = lammps.run(bar() + dump, str(tmp_path / label), args=args)
+        assert rc == 0, log[-3000:]
+        if label == "kk":
+            assert "sphere/kk" in log or "KOKKOS mode" in log, log[-2000:]
+        out[label] = read_dump(str(tmp_path / label / "end.dump"))
+    for f in cols:
+        # the same host arithmetic; 17-digit dumps
+        np.testing.assert_allclose(out["plain"][f], out["kk"][f], rtol=1e-9,
+                                   atol=1e-9 * np.max(np.abs(out["plain"][f])), err_msg=f)
+    assert np.min(out["kk"]["c_st[4]"]) < 0.95 * np.max(out["kk"]["c_st[4]"])    # h really varied

@@ -11,6 +11,7 @@
 #include "physics/palpha_kernel.h"
 #include "physics/tillotson_kernel.h"
 #include "physics/particle_eos_kernel.h"
+#include "physics/smoothing_length_kernel.h"
 #include "physics/sph_kernel.h"
 #include "physics/sph_pair_kernel.h"
 #include "physics/sph_step_kernel.h"

@@ -3,6 +3,7 @@
 // SPH building blocks (sph_kernel.h) against analytic properties: the cubic
 // spline integrates to 1 in 1, 2 and 3 dimensions, its derivative matches a
 // central difference, and the artificial viscosity acts only on approaching pairs.
+#include "physics/smoothing_length_kernel.h"
 #include "physics/sph_kernel.h"
 
 #include <gtest/gtest.h>
@@ -209,4 +210,63 @@ TEST(Balsara, ShearCompressionAndRotation)
   EXPECT_EQ(balsara_factor(Z, 0.0, hinv), 1.0);
   double N[9] = {NAN, 0, 0, 0, 0, 0, 0, 0, 0};
   EXPECT_EQ(balsara_factor(N, c, hinv), 1.0);
+}
+
+// Per-atom h (smoothing_length_kernel.h): h = K rho^(-1/d) is the exact
+// integral of dh/dt = -(h/(d rho)) drho/dt. Checked against an RK4 solution
+// of that ODE in long double along a density history that compresses 5x and
+// expands 10x, in 1, 2 and 3 dimensions; the clamp is undone when rho returns.
+TEST(SmoothingLength, ExactIntegralOfTheContinuityLaw)
+{
+  for (int dim = 1; dim <= 3; ++dim) {
+    const double h0 = 1.3e-4, rho0 = 2700.0;
+    const double K = palpha::smoothing_length_constant(dim, h0, rho0);
+    EXPECT_NEAR(palpha::smoothing_length(dim, K, rho0, 0.0, 1.0), h0, 1e-18);
+    // rho(t) = rho0 (1 + 4 sin^2(t)) then rho0 / (1 + 9 t'), integrated in t
+    auto rho = [&](long double t) {
+      return t < 1.0L ? rho0 * (1.0L + 4.0L * sinl(1.5L * t) * sinl(1.5L * t)) : rho0 * (1.0L + 4.0L * sinl(1.5L) * sinl(1.5L)) / (1.0L + 9.0L * (t - 1.0L));
+    };
+    auto drho = [&](long double t) {
+      const long double e = 1e-7L;
+      return (rho(t + e) - rho(t - e)) / (2.0L * e);
+    };
+    auto f = [&](long double t, long double h) { return -h / (dim * rho(t)) * drho(t); };
+    long double h = h0, t = 0.0L;
+    const int n = 20000;
+    const long double dt = 2.0L / n;
+    for (int k = 0; k < n; ++k, t += dt) {
+      if (std::fabs(static_cast<double>(t - 1.0L)) < 0.5 * static_cast<double>(dt)) t = 1.0L;
+      const long double k1 = f(t, h), k2 = f(t + dt / 2, h + dt / 2 * k1), k3 = f(t + dt / 2, h + dt / 2 * k2),
+                        k4 = f(t + dt, h + dt * k3);
+      h += dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+    }
+    const double got = palpha::smoothing_length(dim, K, static_cast<double>(rho(2.0L)), 0.0, 1.0);
+    // RK4 at 1e-4 steps of a smooth history (the central difference of rho
+    // carries ~1e-9): 1e-8 relative
+    EXPECT_NEAR(got / static_cast<double>(h), 1.0, 1e-8) << dim;
+  }
+  // h = eta (m/rho)^(1/d): eta times the particle spacing
+  EXPECT_NEAR(palpha::smoothing_length(3, palpha::smoothing_length_constant_eta(3, 1.3, 2.7e-9), 2700.0, 0.0, 1.0),
+              1.3e-4, 1e-16);
+  EXPECT_NEAR(palpha::smoothing_length(2, palpha::smoothing_length_constant_eta(2, 1.2, 2.7e-5), 2700.0, 0.0, 1.0),
+              1.2e-4, 1e-16);
+}
+
+TEST(SmoothingLength, BoundsAndInvalidStates)
+{
+  const double K = palpha::smoothing_length_constant(3, 1e-4, 1000.0);
+  const double lo = 0.5e-4, hi = 2e-4;
+  // compressed 27x: h/3 is below h_min; expanded 27x: 3h is above h_max
+  EXPECT_EQ(palpha::smoothing_length(3, K, 27000.0, lo, hi), lo);
+  EXPECT_EQ(palpha::smoothing_length(3, K, 1000.0 / 27.0, lo, hi), hi);
+  // and back: the clamp leaves no trace (h is a function of rho)
+  EXPECT_NEAR(palpha::smoothing_length(3, K, 1000.0, lo, hi), 1e-4, 1e-18);
+  const double inf = HUGE_VAL, nan = std::nan("");
+  for (double rho : {0.0, -1.0, 1e-300, nan, inf})
+    EXPECT_EQ(palpha::smoothing_length(3, K, rho, lo, hi), hi) << rho;
+  for (double k : {0.0, -1.0, nan, inf}) EXPECT_EQ(palpha::smoothing_length(3, k, 1000.0, lo, hi), hi) << k;
+  EXPECT_EQ(palpha::pair_smoothing_length(1.0, 3.0), 2.0);
+  // drift: displacement plus growth only (a shrinking h needs no rebuild)
+  EXPECT_DOUBLE_EQ(palpha::neighbour_drift(3.0, 4.0, 0.0, 1.5, 1.0), 5.5);
+  EXPECT_DOUBLE_EQ(palpha::neighbour_drift(3.0, 4.0, 0.0, 0.5, 1.0), 5.0);
 }

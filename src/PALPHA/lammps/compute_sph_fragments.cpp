@@ -26,6 +26,7 @@
 #include "domain.h"
 #include "error.h"
 #include "fix_sph_damage.h"
+#include "fix_sph_palpha.h"
 #include "force.h"
 #include "memory.h"
 #include "modify.h"
@@ -48,7 +49,7 @@ using namespace LAMMPS_NS;
 
 ComputeSPHFragments::ComputeSPHFragments(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), dthresh(1.0), lfac(1.0), nmax(0), fid(nullptr), dmg(nullptr), comm_src(nullptr),
-    table(nullptr), ntable(0), summary{0, 0, 0, 0, 0}, found_step(-1), list(nullptr), damage(nullptr),
+    table(nullptr), ntable(0), summary{0, 0, 0, 0, 0}, found_step(-1), list(nullptr), damage(nullptr), hatom(nullptr),
     pinfo(nullptr)
 {
   int iarg = 3;
@@ -101,7 +102,9 @@ void ComputeSPHFragments::init()
     error->all(FLERR, "Compute sph/fragments requires pair_style sph/tillotson/palpha with its materials");
   auto dfixes = modify->get_fix_by_style(palpha_glue::DAMAGE_STYLE);
   damage = dfixes.empty() ? nullptr : dynamic_cast<FixSPHDamage *>(dfixes.front());
-  neighbor->add_request(this, NeighConst::REQ_FULL | NeighConst::REQ_OCCASIONAL);
+  // with per-atom h a size list (radius = h) holds every pair within h_i + h_j >= link h_ij
+  neighbor->add_request(this, NeighConst::REQ_FULL | NeighConst::REQ_OCCASIONAL |
+                            (pinfo->h_var ? NeighConst::REQ_SIZE : 0));
   found_step = -1;
 }
 
@@ -163,11 +166,16 @@ void ComputeSPHFragments::find()
   const int inum = list->inum;
   const int *ilist = list->ilist, *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
-  const int nt1 = pinfo->ntypes + 1;
+  if (pinfo->h_var) {
+    auto sfixes = modify->get_fix_by_style(palpha_glue::FIX_STYLE);
+    if (sfixes.empty()) error->all(FLERR, "Compute sph/fragments with h variable requires fix sph/palpha");
+    hatom = static_cast<FixSPHPalpha *>(sfixes.front())->field(FixSPHPalpha::H);
+  } else
+    hatom = nullptr;
   auto linked = [&](int i, int j, double &r2out) {
     const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
     const double r2 = dx * dx + dy * dy + dz * dz;
-    const double lk = lfac * pinfo->pairs[type[i] * nt1 + type[j]].k.h;
+    const double lk = lfac * palpha_glue::pair_h(*pinfo, hatom, type[i], type[j], i, j);
     r2out = r2;
     return r2 < lk * lk;
   };

@@ -56,6 +56,7 @@ class ComputeSPHFragments : public Compute {
   bigint found_step;    // step of the last search (-1: none)
   class NeighList *list;
   class FixSPHDamage *damage;
+  const double *hatom;    // fix sph/palpha's per-atom h (owned and ghost) under h variable, else nullptr
   const palpha_glue::PairInfo *pinfo;
 
   void find();

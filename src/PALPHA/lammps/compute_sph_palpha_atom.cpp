@@ -107,7 +107,10 @@ void ComputeSPHPalphaAtom::init()
   if (need_pair && !(pi && pi->have_materials))
     error->all(FLERR, "Compute sph/palpha/atom keywords h and neighbors require pair_style sph/tillotson/palpha "
                       "with its pair_coeff h");
-  if (want_neighbors) neighbor->add_request(this, NeighConst::REQ_FULL | NeighConst::REQ_OCCASIONAL);
+  // with per-atom h a size list (radius = h): every pair within h_i + h_j
+  if (want_neighbors)
+    neighbor->add_request(this, NeighConst::REQ_FULL | NeighConst::REQ_OCCASIONAL |
+                              (pi->h_var ? NeighConst::REQ_SIZE : 0));
 }
 
 void ComputeSPHPalphaAtom::init_list(int /*id*/, NeighList *ptr)
@@ -130,7 +133,9 @@ void ComputeSPHPalphaAtom::count_neighbors()
   comm->forward_comm();
   neighbor->build_one(list);
   const auto *pi = static_cast<const palpha_glue::PairInfo *>(pinfo);
-  const int nt1 = pi->ntypes + 1;
+  // ghosts hold the h of the last force evaluation (the pair's forward
+  // communication), the same as their owners
+  const double *H = pi->h_var ? fix->field(F::H) : nullptr;
   const int *type = atom->type;
   double **x = atom->x;
   for (int i = 0; i < atom->nlocal; ++i) count[i] = 0.0;
@@ -141,7 +146,7 @@ void ComputeSPHPalphaAtom::count_neighbors()
     for (int jj = 0; jj < list->numneigh[i]; ++jj) {
       const int j = jl[jj] & NEIGHMASK;
       const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
-      const double support = 2.0 * pi->pairs[type[i] * nt1 + type[j]].k.h;
+      const double support = 2.0 * palpha_glue::pair_h(*pi, H, type[i], type[j], i, j);
       if (dx * dx + dy * dy + dz * dz < support * support) ++n;
     }
     count[i] = n;
@@ -171,8 +176,8 @@ void ComputeSPHPalphaAtom::compute_peratom()
     if (columns[k].field == SMOOTHING && hval.empty()) {
       const auto *pi = static_cast<const palpha_glue::PairInfo *>(pinfo);
       hval.resize(nlocal);
-      for (int i = 0; i < nlocal; ++i)
-        hval[i] = pi->pairs[atom->type[i] * (pi->ntypes + 1) + atom->type[i]].k.h;
+      const double *H = pi->h_var ? fix->field(F::H) : nullptr;
+      for (int i = 0; i < nlocal; ++i) hval[i] = palpha_glue::atom_h(*pi, H, atom->type[i], i);
     }
   for (size_t k = 0; k < what.size(); ++k) {
     const Column &col = columns[what[k]];

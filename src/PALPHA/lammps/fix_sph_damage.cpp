@@ -286,7 +286,7 @@ void FixSPHDamage::update_atom(int i, double dt)
     } else {
       const int n_old = static_cast<int>(out[i][C_NACT]);
       const int n = palpha::active_flaws(out[i] + NCOL_FIXED, nflaw, n_old, eps);
-      const double R_s = pinfo->pairs[t * (pinfo->ntypes + 1) + t].k.h;
+      const double R_s = palpha_glue::atom_h(*pinfo, pinfo->h_var ? state->field(F::H) : nullptr, t, i);
       dcbrt[i] = palpha::damage_step_cbrt(dcbrt[i], n, nflaw, cg, R_s, dt);
       if (dcbrt[i] < palpha::damage_cap_cbrt(n, nflaw))    // still growing in the next step
         rate_max = std::max(rate_max, palpha::damage_rate_cbrt(n, cg, R_s));

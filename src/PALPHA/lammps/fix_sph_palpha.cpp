@@ -19,11 +19,13 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "domain.h"
 #include "error.h"
 #include "fix_sph_damage.h"
 #include "force.h"
 #include "memory.h"
 #include "modify.h"
+#include "neighbor.h"
 #include "output.h"
 #include "pair.h"
 #include "update.h"
@@ -31,6 +33,7 @@
 
 #include "host/material_io.h"
 #include "physics/alpha_rate_kernel.h"
+#include "physics/smoothing_length_kernel.h"
 #include "physics/sph_step_kernel.h"
 #include "physics/strength_kernel.h"
 
@@ -104,6 +107,12 @@ const F::FieldSpec specs[F::NFIELD] = {
     {"retired (velocity gradient sum zz)", nullptr, L_NONE, 0, F::GHOST_NONE, 1},
     {"plastic strain", "palpha_eps_p", L_ALL, 1, F::GHOST_NONE, 1},
     {"yielded", nullptr, L_ALL, 0, F::GHOST_NONE, 1},
+    {"h", "palpha_h", L_ALL, 1, F::GHOST_FORWARD, F::NEED_VARH},
+    {"h constant K = h rho^(1/d)", nullptr, L_ALL, 1, F::GHOST_NONE, F::NEED_VARH},
+    {"x at the last neighbour build", nullptr, L_ALL, 0, F::GHOST_NONE, F::NEED_VARH},
+    {"y at the last neighbour build", nullptr, L_ALL, 0, F::GHOST_NONE, F::NEED_VARH},
+    {"z at the last neighbour build", nullptr, L_ALL, 0, F::GHOST_NONE, F::NEED_VARH},
+    {"h at the last neighbour build", nullptr, L_ALL, 0, F::GHOST_NONE, F::NEED_VARH},
 };
 
 // Per-atom restart record, version 2: [size, -2, n, (field id, value) x n].
@@ -206,10 +215,18 @@ FixSPHPalpha::FixSPHPalpha(LAMMPS *lmp, int narg, char **arg) :
 
   layout_ = pi->layout;
   strength_ = pi->strength;
+  hvar_ = pi->h_var;
+  hclamped_warned = 0;
+  // per-atom h grows the atoms' radii between list builds, which LAMMPS'
+  // distance check does not see: this fix asks for the rebuilds itself
+  // (post_integrate)
+  force_reneighbor = hvar_;
+  next_reneighbor = -1;
   npersist = 0;
   for (int f = 0; f < NFIELD; ++f) {
     if (!(specs[f].layouts & (1 << layout_))) continue;
-    if (specs[f].strength && !strength_) continue;
+    if ((specs[f].needs & NEED_STRENGTH) && !strength_) continue;
+    if ((specs[f].needs & NEED_VARH) && !hvar_) continue;
     active[f] = 1;
     npersist += specs[f].persistent;
     if (specs[f].ghost == GHOST_FORWARD) forward.push_back(f);
@@ -254,7 +271,9 @@ FixSPHPalpha::~FixSPHPalpha()
 
 int FixSPHPalpha::setmask()
 {
-  return INITIAL_INTEGRATE | FINAL_INTEGRATE | END_OF_STEP;
+  int mask = INITIAL_INTEGRATE | FINAL_INTEGRATE | END_OF_STEP;
+  if (hvar_) mask |= POST_INTEGRATE | POST_NEIGHBOR;
+  return mask;
 }
 
 void FixSPHPalpha::post_constructor()
@@ -304,14 +323,118 @@ void FixSPHPalpha::init()
                "Fix sph/palpha was defined {} strength but the pair style now has {}: define the fix "
                "after the final pair_style and pair_coeff",
                strength_ ? "with" : "without", pi->strength ? "strength" : "none");
+  if (pi->h_var != hvar_)
+    error->all(FLERR,
+               "Fix sph/palpha was defined with h {} but the pair style now has h {}: define the fix "
+               "after the final pair_style",
+               hvar_ ? "variable" : "fixed", pi->h_var ? "variable" : "fixed");
   if (layout_ == RATE_LAYOUT) {
     if (!(dalpha_max > 0.0)) error->all(FLERR, "Fix sph/palpha dalpha must be > 0");
   }
   auto dfixes = modify->get_fix_by_style(palpha_glue::DAMAGE_STYLE);
   damage = dfixes.empty() ? nullptr : dynamic_cast<FixSPHDamage *>(dfixes.front());
   refresh_custom();
+  if (hvar_) {
+    if (!atom->radius_flag)
+      error->all(FLERR, "Fix sph/palpha: h variable needs atom_style sphere (the radius holds h)");
+    // h of every atom from its density (a density set by hand moves it too);
+    // the first time, from the type's h or from eta (m/rho)^(1/d)
+    int nclamp = 0;
+    for (int i = 0; i < atom->nlocal; ++i) {
+      const bool fresh = !(arr[HK][i] > 0.0);
+      set_h(i, fresh);
+      if (fresh && (arr[H][i] == pi->h_max || arr[H][i] == pi->h_min)) ++nclamp;
+    }
+    int all = 0;
+    MPI_Allreduce(&nclamp, &all, 1, MPI_INT, MPI_SUM, world);
+    if (all > 0 && !hclamped_warned && comm->me == 0)
+      error->warning(FLERR,
+                     "Fix sph/palpha: {} atoms start with h at a bound (h_min {:g}, h_max {:g}): their h "
+                     "from h_init is outside [h_min, h_max]",
+                     all, pi->h_min, pi->h_max);
+    if (all > 0) hclamped_warned = 1;
+  }
   // a state set by hand (set, Python) is checked before any force sees it
   scan_state();
+}
+
+/* ----------------------------------------------------------------------
+   per-atom h (smoothing_length_kernel.h): h = K rho^(-1/d) within the
+   bounds, with K fixed per atom when it is first needed; the atom's radius
+   carries h into the size neighbour list
+------------------------------------------------------------------------- */
+
+void FixSPHPalpha::set_h(int i, bool fresh)
+{
+  const palpha_glue::PairInfo *pi = info();
+  const int dim = domain->dimension;
+  const int t = atom->type[i];
+  if (fresh) {
+    arr[HK][i] = pi->h_eta > 0.0
+        ? palpha::smoothing_length_constant_eta(dim, pi->h_eta, atom->rmass ? atom->rmass[i] : atom->mass[t])
+        : palpha::smoothing_length_constant(dim, pi->pairs[t * (pi->ntypes + 1) + t].k.h, arr[RHO][i]);
+  }
+  arr[H][i] = palpha::smoothing_length(dim, arr[HK][i], arr[RHO][i], pi->h_min, pi->h_max);
+  atom->radius[i] = arr[H][i];
+}
+
+/* ----------------------------------------------------------------------
+   after every fix has moved the atoms (and this one has predicted rho):
+   h of the evaluation, and a list rebuild when some pair within
+   h_i + h_j could be missing from the list (smoothing_length_kernel.h,
+   neighbour_drift): 2 max(drift) + (change of the periodic box) > skin
+------------------------------------------------------------------------- */
+
+void FixSPHPalpha::post_integrate()
+{
+  refresh_custom();
+  double **x = atom->x;
+  const int nlocal = atom->nlocal;
+  double dmax = 0.0;
+  for (int i = 0; i < nlocal; ++i) {
+    set_h(i, !(arr[HK][i] > 0.0));    // (an atom added in this run gets its initial h)
+    const double d = palpha::neighbour_drift(x[i][0] - arr[XB][i], x[i][1] - arr[YB][i], x[i][2] - arr[ZB][i],
+                                             arr[H][i], arr[HB][i]);
+    if (d > dmax || d != d) dmax = d != d ? palpha::P_HUGE : d;
+  }
+  double all = 0.0;
+  MPI_Allreduce(&dmax, &all, 1, MPI_DOUBLE, MPI_MAX, world);
+  // the images across periodic boundaries move with the box (fix deform):
+  // bound their shift by the change of the box corners and tilts
+  double box = 0.0;
+  if (domain->box_change) {
+    for (int k = 0; k < 3; ++k)
+      box += std::fabs(domain->boxlo[k] - box_build[k]) + std::fabs(domain->boxhi[k] - box_build[3 + k]);
+    if (domain->triclinic)
+      box += std::fabs(domain->xy - box_build[6]) + std::fabs(domain->xz - box_build[7]) +
+          std::fabs(domain->yz - box_build[8]);
+  }
+  if (2.0 * all + box > neighbor->skin) next_reneighbor = update->ntimestep;
+}
+
+void FixSPHPalpha::setup_post_neighbor()
+{
+  post_neighbor();
+}
+
+void FixSPHPalpha::post_neighbor()
+{
+  refresh_custom();
+  double **x = atom->x;
+  const double *radius = atom->radius;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    arr[XB][i] = x[i][0];
+    arr[YB][i] = x[i][1];
+    arr[ZB][i] = x[i][2];
+    arr[HB][i] = radius[i];    // the radius the list was built with
+  }
+  for (int k = 0; k < 3; ++k) {
+    box_build[k] = domain->boxlo[k];
+    box_build[3 + k] = domain->boxhi[k];
+  }
+  box_build[6] = domain->xy;
+  box_build[7] = domain->xz;
+  box_build[8] = domain->yz;
 }
 
 void FixSPHPalpha::refresh_custom()
@@ -740,6 +863,9 @@ void FixSPHPalpha::set_arrays(int i)
 {
   refresh_custom();
   init_atom(i);
+  // an atom added during a run (fix deposit, pour) needs its h before the
+  // next list build; before a run, init() sets it once the masses are final
+  if (hvar_ && update->whichflag != 0) set_h(i, true);
 }
 
 int FixSPHPalpha::pack_exchange(int i, double *buf)

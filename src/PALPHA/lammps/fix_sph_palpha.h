@@ -91,6 +91,12 @@ class FixSPHPalpha : public Fix {
     A_ZZ,
     EPS_P,      // strength: accumulated von Mises plastic strain
     YIELDED,    // strength: 1 if the radial return acted in the last step
+    H,          // h variable: smoothing length of the last force evaluation (d_palpha_h)
+    HK,         // h variable: K = h rho^(1/d), fixed per atom (smoothing_length_kernel.h); 0: not yet set
+    XB,         // h variable: position and h at the last neighbour-list build
+    YB,
+    ZB,
+    HB,
     NFIELD
   };
   // How a field lives: persistent fields migrate and are written to restart
@@ -103,8 +109,9 @@ class FixSPHPalpha : public Fix {
     int layouts;           // bit mask of the layouts that use it (1 << palpha_glue::Layout)
     int persistent;
     int ghost;             // Ghost
-    int strength;          // 1: exists only when the pair has strength
+    int needs;             // Need: exists only when the pair has strength / per-atom h (0: always)
   };
+  enum Need { NEED_STRENGTH = 1, NEED_VARH = 2 };
   static const FieldSpec &field_spec(int f);
 
   FixSPHPalpha(class LAMMPS *, int, char **);
@@ -116,6 +123,9 @@ class FixSPHPalpha : public Fix {
   void initial_integrate(int) override;
   void final_integrate() override;
   void end_of_step() override;
+  void post_integrate() override;
+  void setup_post_neighbor() override;
+  void post_neighbor() override;
   void post_run() override;
   void reset_dt() override;
   double compute_vector(int) override;
@@ -136,6 +146,7 @@ class FixSPHPalpha : public Fix {
   double *field(int f) const { return arr[f]; }
   int layout() const { return layout_; }
   int strength() const { return strength_; }
+  int h_variable() const { return hvar_; }
   // fields sent to ghosts before the pair loop / summed back after it, in a fixed order
   const std::vector<int> &forward_fields() const { return forward; }
   const std::vector<int> &reverse_fields() const { return reverse; }
@@ -153,6 +164,9 @@ class FixSPHPalpha : public Fix {
  private:
   int layout_;
   int strength_;
+  int hvar_;                       // per-atom h (pair keyword h variable)
+  int hclamped_warned;             // the first clamped initial h was reported
+  double box_build[9];             // boxlo, boxhi, xy xz yz at the last neighbour-list build
   int active[NFIELD];
   int custom[NFIELD];    // index of the atom custom vector, -1 if private
   double *arr[NFIELD];
@@ -181,6 +195,7 @@ class FixSPHPalpha : public Fix {
   const palpha_glue::PairInfo *info();
   void refresh_custom();
   void init_atom(int i);
+  void set_h(int i, bool fresh);
   void scan_state();
   double compute_dt();
   void apply_dt(double);

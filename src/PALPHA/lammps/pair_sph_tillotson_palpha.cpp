@@ -108,7 +108,7 @@ int unpack_sym3(palpha::Sym3 &a, const double *buf, int m)
 // record (the first plugin wrote the closure there, 0..3, and the raw bytes
 // of its parameter structs: such files are refused).
 constexpr int RESTART_MAGIC = -7420;
-constexpr int RESTART_VERSION = 3;    // 3: artificial_stress, correction, balsara; 2 is read with them off
+constexpr int RESTART_VERSION = 4;    // 4: h variable; 3: artificial_stress, correction, balsara (2, 3 are read with them off)
 }    // namespace
 
 /* ---------------------------------------------------------------------- */
@@ -128,12 +128,19 @@ PairSPHTillotsonPalpha::PairSPHTillotsonPalpha(LAMMPS *lmp) :
   manybody_flag = 0;
   comm_forward = 6;    // set from the fix's ghost fields in init_style()
   comm_reverse = 2;
+  // compute pair sph/tillotson/palpha: [1] the pairs within their support
+  // 2 h_ij in the last evaluation (this rank's half list; summed over ranks
+  // by compute pair, each pair once with newton_pair on)
+  nextra = 1;
+  pvector = new double[nextra];
+  pvector[0] = 0.0;
   update_info();
 }
 
 PairSPHTillotsonPalpha::~PairSPHTillotsonPalpha()
 {
   if (copymode) return;
+  delete[] pvector;
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -191,6 +198,10 @@ void PairSPHTillotsonPalpha::update_info()
   info.signal_rate = &signal_max;
   info.correction_fallbacks = &corr_fallback_run;
   info.pairs = pairs.empty() ? nullptr : pairs.data();
+  info.h_var = h_var;
+  info.h_min = h_min;
+  info.h_max = h_max;
+  info.h_eta = h_eta;
 }
 
 void *PairSPHTillotsonPalpha::extract(const char *name, int &dim)
@@ -232,6 +243,10 @@ void PairSPHTillotsonPalpha::set_defaults()
   as_n = 4;
   correction_on = 0;
   balsara_on = 0;
+  h_var = 0;
+  h_min = 0.0;
+  h_max = 0.0;
+  h_eta = 0.0;
 }
 
 void PairSPHTillotsonPalpha::settings(int narg, char **arg)
@@ -270,6 +285,7 @@ void PairSPHTillotsonPalpha::settings(int narg, char **arg)
     return v;
   };
   constexpr double tiny = 1.0e-300;
+  std::vector<std::string> seen_h;    // the per-atom h keywords given
   while (iarg < narg) {
     const std::string key = arg[iarg];
     if (key == "porosity") {
@@ -331,12 +347,56 @@ void PairSPHTillotsonPalpha::settings(int narg, char **arg)
       need(1, key);
       strength_on = utils::logical(FLERR, arg[iarg + 1], false, lmp);
       iarg += 2;
+    } else if (key == "h") {
+      need(1, key);
+      const std::string v = arg[iarg + 1];
+      if (v == "fixed") h_var = 0;
+      else if (v == "variable") h_var = 1;
+      else
+        error->all(FLERR, "Pair style sph/tillotson/palpha: unknown h mode '{}' (allowed: fixed, variable)",
+                   clip(v.c_str()));
+      seen_h.push_back(key);
+      iarg += 2;
+    } else if (key == "h_min" || key == "h_max") {
+      need(1, key);
+      (key == "h_min" ? h_min : h_max) =
+          number(key, 1, key == "h_min" ? 0.0 : tiny, palpha::P_HUGE, key == "h_min" ? ">= 0 (m)" : "> 0 (m)");
+      seen_h.push_back(key);
+      iarg += 2;
+    } else if (key == "h_init") {
+      need(1, key);
+      const std::string v = arg[iarg + 1];
+      if (v == "type") {
+        h_eta = 0.0;
+        iarg += 2;
+      } else if (v == "eta") {
+        need(2, "h_init eta");
+        h_eta = number("h_init eta", 2, 0.1, 100.0, "in [0.1, 100] (h = eta (m/rho)^(1/d))");
+        iarg += 3;
+      } else
+        error->all(FLERR, "Pair style sph/tillotson/palpha: unknown h_init '{}' (allowed: type, eta VALUE)",
+                   clip(v.c_str()));
+      seen_h.push_back(key);
     } else {
       error->all(FLERR,
                  "Unknown pair_style sph/tillotson/palpha keyword: {} (allowed: porosity, tol, "
-                 "maxiter, viscosity, eps, rate_dalpha, rate_substeps, strength, artificial_stress, correction, balsara)",
+                 "maxiter, viscosity, eps, rate_dalpha, rate_substeps, strength, artificial_stress, correction, balsara, "
+                 "h, h_min, h_max, h_init)",
                  clip(key.c_str()));
     }
+  }
+  // per-atom h: a cap is needed (it sets the ghost cutoff and the bins), and
+  // its keywords mean nothing with h fixed
+  if (!h_var) {
+    for (const auto &k : seen_h)
+      if (k != "h")
+        error->all(FLERR, "Pair style sph/tillotson/palpha: keyword {} needs h variable (h fixed takes the h of pair_coeff I J h)", k);
+  } else {
+    if (!(h_max > 0.0))
+      error->all(FLERR, "Pair style sph/tillotson/palpha: h variable needs h_max VALUE (m), the largest h an "
+                        "atom may reach (it sets the ghost cutoff 2 h_max and the neighbour bins)");
+    if (!(h_min < h_max))
+      error->all(FLERR, "Pair style sph/tillotson/palpha: h_min {:g} must be smaller than h_max {:g}", h_min, h_max);
   }
   update_info();
 }
@@ -462,7 +522,29 @@ void PairSPHTillotsonPalpha::init_style()
                           (correction_on ? 6 : 0) + (balsara_on ? 1 : 0));
   comm_reverse = std::max(static_cast<int>(fix->reverse_fields().size()) + (strength_active() ? 9 : 0),
                           (correction_on ? 6 : 0) + (balsara_on ? 9 : 0));
-  neighbor->add_request(this);
+  if (h_var) {
+    // the per-atom h is the radius of a size neighbour list: pairs within
+    // radius_i + radius_j + skin = 2 h_ij + skin (fix sph/palpha keeps
+    // radius = h and rebuilds the list before any pair can be missed)
+    if (!atom->radius_flag)
+      error->all(FLERR, "Pair style sph/tillotson/palpha: h variable needs atom_style sphere (the atom radius "
+                        "holds h for the size neighbour list), got atom_style {}",
+                 atom->atom_style);
+    const int n = atom->ntypes;
+    // a cross-type h other than the mean of the two types' (pair_coeff * * h
+    // sets them equal) would be ignored: refused instead
+    for (int i = 1; i <= n; ++i)
+      for (int j = i + 1; j <= n; ++j)
+        if (setflag[i][j] && setflag[i][i] && setflag[j][j]) {
+          const double mean = palpha::pair_smoothing_length(pairs[i * nt1 + i].h_set, pairs[j * nt1 + j].h_set);
+          if (std::fabs(pairs[i * nt1 + j].h_set - mean) > 1.0e-12 * mean)
+            error->all(FLERR, "Pair style sph/tillotson/palpha: with h variable a pair interacts with "
+                              "h_ij = (h_i + h_j)/2; pair_coeff {} {} h {:g} differs from the mean {:g} of the "
+                              "types' h and is not used: remove it", i, j, pairs[i * nt1 + j].h_set, mean);
+        }
+    neighbor->add_request(this, NeighConst::REQ_SIZE);
+  } else
+    neighbor->add_request(this);
   if (summary_due && comm->me == 0) print_summary();
   summary_due = false;
   update_info();
@@ -481,6 +563,13 @@ double PairSPHTillotsonPalpha::init_one(int i, int j)
   }
   const palpha::SphPairConst c = palpha::sph_pair_const(domain->dimension, h, av_eps);
   pairs[i * nt1 + j].k = pairs[j * nt1 + i].k = c;
+  if (h_var) {
+    // the type's h is the initial h of its atoms (h_init type), within the bounds
+    if (i == j && h_eta == 0.0 && !(h >= h_min && h <= h_max))
+      error->all(FLERR, "Pair style sph/tillotson/palpha: h {:g} of atom type {} (the initial h, h_init type) "
+                        "is outside [h_min, h_max] = [{:g}, {:g}]", h, i, h_min, h_max);
+    return 2.0 * h_max;    // the largest support: ghost cutoff and bins
+  }
   return 2.0 * h;
 }
 
@@ -501,6 +590,10 @@ void PairSPHTillotsonPalpha::print_summary()
   if (as_eps > 0.0) out += fmt::format(", artificial_stress {:g} {}", as_eps, as_n);
   if (correction_on) out += ", correction yes";
   if (balsara_on) out += ", balsara yes";
+  if (h_var) {
+    out += fmt::format(", h variable (h_min {:g} m, h_max {:g} m, h_init ", h_min, h_max);
+    out += h_eta > 0.0 ? fmt::format("eta {:g})", h_eta) : std::string("type)");
+  }
   out += fmt::format(", materials from {}\n", material_file);
   static const char *const crush[] = {"none", "quadratic", "steep"};
   for (int t = 1; t <= n; ++t) {
@@ -562,6 +655,7 @@ void PairSPHTillotsonPalpha::eos_pass()
   double rate_max = 0.0;
   const bool strength = info.strength != 0;
   const double *dmg = damage ? damage->acting() : nullptr;
+  const double *H = h_var ? fix->field(F::H) : nullptr;
 
   for (int i = 0; i < nlocal; ++i) {
     const int t = type[i];
@@ -592,7 +686,8 @@ void PairSPHTillotsonPalpha::eos_pass()
     c[i] = (strength && tt.mat.str.mu > 0.0)
         ? palpha::longitudinal_speed(r.c, palpha::porous_shear_modulus(tt.mat.str, r.alpha), rho[i])
         : r.c;
-    rate_max = std::max(rate_max, palpha::signal_rate(pairs[t * nt1 + t].k.kern.h_inv, r.c, 0.0, av_alpha, av_beta));
+    const double h_inv = H ? 1.0 / H[i] : pairs[t * nt1 + t].k.kern.h_inv;
+    rate_max = std::max(rate_max, palpha::signal_rate(h_inv, r.c, 0.0, av_alpha, av_beta));
   }
   signal_max = rate_max;
   fix->record_evaluation(st);
@@ -608,12 +703,17 @@ void PairSPHTillotsonPalpha::compute(int eflag, int vflag)
 
   eos_pass();
   comm->forward_comm(this);
-  if (correction_on || balsara_on) gradient_pass();
+  if (correction_on || balsara_on) {
+    if (h_var)
+      gradient_pass<true>();
+    else
+      gradient_pass<false>();
+  }
   // one kernel per feature set: a scene without strength, artificial
   // stress, correction or Balsara switch runs the hydro loop only (no extra
   // fields or work)
   const int feat = (info.strength ? FEAT_STRENGTH : 0) | (as_eps > 0.0 ? FEAT_ASTRESS : 0) |
-      (correction_on ? FEAT_CORR : 0) | (balsara_on ? FEAT_BALSARA : 0);
+      (correction_on ? FEAT_CORR : 0) | (balsara_on ? FEAT_BALSARA : 0) | (h_var ? FEAT_VARH : 0);
   dispatch<FEAT_ALL>(feat);
   if (force->newton_pair) comm->reverse_comm(this);
   if (info.strength) strength_pass();
@@ -638,8 +738,10 @@ template <int FEAT> void PairSPHTillotsonPalpha::dispatch(int feat)
    C and f are sent to the ghosts.
 ------------------------------------------------------------------------- */
 
-void PairSPHTillotsonPalpha::gradient_pass()
+template <bool VARH> void PairSPHTillotsonPalpha::gradient_pass()
 {
+  const double *H = VARH ? fix->field(F::H) : nullptr;
+  const int dim = domain->dimension;
   double **x = atom->x, **v = atom->v;
   const double *rmass = atom->rmass, *mass = atom->mass;
   const int *type = atom->type;
@@ -667,9 +769,17 @@ void PairSPHTillotsonPalpha::gradient_pass()
       const int jtype = type[j];
       const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
       const double r2 = dx * dx + dy * dy + dz * dz;
-      if (r2 >= cutsq[itype][jtype] || r2 == 0.0) continue;
-      const double r = sqrt(r2);
-      const double gw = palpha::cubic_spline_dwdr(pairs[itype * nt1 + jtype].k.kern, r) / r;
+      double gw;
+      if constexpr (VARH) {
+        const double hij = palpha::pair_smoothing_length(H[i], H[j]);
+        if (r2 >= 4.0 * hij * hij || r2 == 0.0) continue;
+        const double r = sqrt(r2);
+        gw = palpha::cubic_spline_dwdr(palpha::cubic_spline(dim, hij), r) / r;
+      } else {
+        if (r2 >= cutsq[itype][jtype] || r2 == 0.0) continue;
+        const double r = sqrt(r2);
+        gw = palpha::cubic_spline_dwdr(pairs[itype * nt1 + jtype].k.kern, r) / r;
+      }
       const double mj = rmass ? rmass[j] : mass[jtype];
       const bool scatter_j = newton_pair || j < nlocal;
       if (corr) {
@@ -689,7 +799,6 @@ void PairSPHTillotsonPalpha::gradient_pass()
   comm_stage = STAGE_GRADIENT;
   if (newton_pair) comm->reverse_comm(this);
   const double *rho = fix->field(F::RHO), *c = fix->field(F::SOUND);
-  const int dim = domain->dimension;
   double fallbacks = 0.0;
   for (int i = 0; i < nlocal; ++i) {
     if (corr) {
@@ -705,7 +814,7 @@ void PairSPHTillotsonPalpha::gradient_pass()
         palpha::corrected_gradient(A, corrC[i], ir, L);
       else
         for (int k = 0; k < 9; ++k) L[k] = A[k] * ir;
-      balsara[i] = palpha::balsara_factor(L, c[i], pairs[type[i] * nt1 + type[i]].k.kern.h_inv);
+      balsara[i] = palpha::balsara_factor(L, c[i], VARH ? 1.0 / H[i] : pairs[type[i] * nt1 + type[i]].k.kern.h_inv);
     }
   }
   corr_fallback_run += fallbacks;
@@ -717,6 +826,9 @@ template <int FEAT> void PairSPHTillotsonPalpha::pair_loop()
 {
   constexpr bool STRENGTH = (FEAT & FEAT_STRENGTH) != 0, ASTRESS = (FEAT & FEAT_ASTRESS) != 0;
   constexpr bool CORR = (FEAT & FEAT_CORR) != 0, BALSARA = (FEAT & FEAT_BALSARA) != 0;
+  constexpr bool VARH = (FEAT & FEAT_VARH) != 0;
+  const double *H = VARH ? fix->field(F::H) : nullptr;    // owned and ghost (forward comm)
+  const int dim = domain->dimension;
   double **x = atom->x, **v = atom->v, **f = atom->f;
   const double *rmass = atom->rmass, *mass = atom->mass;
   const int *type = atom->type;
@@ -765,6 +877,7 @@ template <int FEAT> void PairSPHTillotsonPalpha::pair_loop()
   // are needed only for per-atom virials or without f.r
   const int tally = vflag_atom || cvflag_atom || (vflag_global && !vflag_fdotr);
   double rate_max = signal_max;
+  double npairs = 0.0;
   const int inum = list->inum;
   const int *ilist = list->ilist, *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
@@ -785,14 +898,23 @@ template <int FEAT> void PairSPHTillotsonPalpha::pair_loop()
       const int jtype = type[j];
       const double dx = xi - x[j][0], dy = yi - x[j][1], dz = zi - x[j][2];
       const double r2 = dx * dx + dy * dy + dz * dz;
-      if (r2 >= cutsq[itype][jtype] || r2 == 0.0) continue;
+      // the pair's kernel constants: of the type pair, or of h_ij = (h_i + h_j)/2
+      palpha::SphPairConst pcv;
+      if constexpr (VARH) {
+        const double hij = palpha::pair_smoothing_length(H[i], H[j]);
+        if (r2 >= 4.0 * hij * hij || r2 == 0.0) continue;
+        pcv = palpha::sph_pair_const(dim, hij, av_eps);
+      } else if (r2 >= cutsq[itype][jtype] || r2 == 0.0)
+        continue;
+      const palpha::SphPairConst &kij = VARH ? pcv : pairs[itype * nt1 + jtype].k;
+      npairs += 1.0;
       const double dvx = vxi - v[j][0], dvy = vyi - v[j][1], dvz = vzi - v[j][2];    // v_ij
       const double vdotx = dvx * dx + dvy * dy + dvz * dz;
       const palpha::SphParticle pj = {rmass ? rmass[j] : mass[jtype], rho[j], c[j], prho2[j]};
       // the Balsara factor of the pair scales both viscosity coefficients
       const double fb = BALSARA ? 0.5 * (balsara[i] + balsara[j]) : 1.0;
       const palpha::SphPairTerms t =
-          palpha::sph_pair_hydro(pairs[itype * nt1 + jtype].k, r2, vdotx, pi, pj, fb * av_alpha, fb * av_beta);
+          palpha::sph_pair_hydro(kij, r2, vdotx, pi, pj, fb * av_alpha, fb * av_beta);
       const bool scatter_j = newton_pair || j < nlocal;
       double fx, fy, fz, drho_i, drho_j, de_i, de_j;
       if constexpr (CORR) {
@@ -833,8 +955,7 @@ template <int FEAT> void PairSPHTillotsonPalpha::pair_loop()
         }
       }
       if constexpr (ASTRESS) {
-        const palpha::SphPairConst &pc = pairs[itype * nt1 + jtype].k;
-        const double fn = palpha::artificial_stress_factor(pc.kern, pc.h, t.r, spacing[i], spacing[j], as_n);
+        const double fn = palpha::artificial_stress_factor(kij.kern, kij.h, t.r, spacing[i], spacing[j], as_n);
         const palpha::SphPairArtificialStress as = palpha::sph_pair_artificial_stress(
             t.gw, dx, dy, dz, dvx, dvy, dvz, pi.m, pj.m, rstress[i], rstress[j], fn);
         fx += as.fx;
@@ -874,6 +995,7 @@ template <int FEAT> void PairSPHTillotsonPalpha::pair_loop()
     }
   }
   signal_max = rate_max;
+  pvector[0] = npairs;
 }
 
 /* ----------------------------------------------------------------------
@@ -1066,6 +1188,10 @@ void PairSPHTillotsonPalpha::write_restart_settings(FILE *fp)
   fwrite(&as_n, sizeof(int), 1, fp);
   fwrite(&correction_on, sizeof(int), 1, fp);
   fwrite(&balsara_on, sizeof(int), 1, fp);
+  fwrite(&h_var, sizeof(int), 1, fp);
+  fwrite(&h_min, sizeof(double), 1, fp);
+  fwrite(&h_max, sizeof(double), 1, fp);
+  fwrite(&h_eta, sizeof(double), 1, fp);
 }
 
 void PairSPHTillotsonPalpha::read_restart_settings(FILE *fp)
@@ -1078,8 +1204,8 @@ void PairSPHTillotsonPalpha::read_restart_settings(FILE *fp)
                "Pair style sph/tillotson/palpha: this restart file was written by the first "
                "lammps-palpha plugin (before 14 Dec 2026), whose records this version does not read: "
                "run the scene again from its input script");
-  if (head[1] != RESTART_VERSION && head[1] != 2)
-    error->all(FLERR, "Pair style sph/tillotson/palpha: restart record version {} (this plugin reads 2 and {})",
+  if (head[1] < 2 || head[1] > RESTART_VERSION)
+    error->all(FLERR, "Pair style sph/tillotson/palpha: restart record version {} (this plugin reads 2 to {})",
                head[1], RESTART_VERSION);
   if (comm->me == 0) {
     utils::sfread(FLERR, &closure_, sizeof(int), 1, fp, nullptr, error);
@@ -1102,6 +1228,14 @@ void PairSPHTillotsonPalpha::read_restart_settings(FILE *fp)
       utils::sfread(FLERR, &correction_on, sizeof(int), 1, fp, nullptr, error);
       utils::sfread(FLERR, &balsara_on, sizeof(int), 1, fp, nullptr, error);
     }
+    h_var = 0;
+    h_min = h_max = h_eta = 0.0;
+    if (head[1] >= 4) {
+      utils::sfread(FLERR, &h_var, sizeof(int), 1, fp, nullptr, error);
+      utils::sfread(FLERR, &h_min, sizeof(double), 1, fp, nullptr, error);
+      utils::sfread(FLERR, &h_max, sizeof(double), 1, fp, nullptr, error);
+      utils::sfread(FLERR, &h_eta, sizeof(double), 1, fp, nullptr, error);
+    }
   }
   MPI_Bcast(&closure_, 1, MPI_INT, 0, world);
   MPI_Bcast(&tol, 1, MPI_DOUBLE, 0, world);
@@ -1117,6 +1251,10 @@ void PairSPHTillotsonPalpha::read_restart_settings(FILE *fp)
   MPI_Bcast(&as_n, 1, MPI_INT, 0, world);
   MPI_Bcast(&correction_on, 1, MPI_INT, 0, world);
   MPI_Bcast(&balsara_on, 1, MPI_INT, 0, world);
+  MPI_Bcast(&h_var, 1, MPI_INT, 0, world);
+  MPI_Bcast(&h_min, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&h_max, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&h_eta, 1, MPI_DOUBLE, 0, world);
   update_info();
 }
 

@@ -67,6 +67,9 @@ class PairSPHTillotsonPalpha : public Pair {
   int as_n;
   int correction_on;    // keyword correction (kernel gradient correction)
   int balsara_on;       // keyword balsara (switch of the artificial viscosity)
+  int h_var;            // keyword h: 0 fixed per type pair, 1 variable per atom
+  double h_min, h_max;  // bounds of the per-atom h (h variable)
+  double h_eta;         // keyword h_init: 0 type (h of the type), > 0 eta (h = eta (m/rho)^(1/d))
 
   bool have_materials;
   std::vector<palpha_glue::TypeTable> types;    // by type, 1..ntypes
@@ -91,10 +94,17 @@ class PairSPHTillotsonPalpha : public Pair {
 
   int layout() const;
   bool strength_active() const;
-  enum Feature { FEAT_STRENGTH = 1, FEAT_ASTRESS = 2, FEAT_CORR = 4, FEAT_BALSARA = 8, FEAT_ALL = 15 };
+  enum Feature {
+    FEAT_STRENGTH = 1,
+    FEAT_ASTRESS = 2,
+    FEAT_CORR = 4,
+    FEAT_BALSARA = 8,
+    FEAT_VARH = 16,
+    FEAT_ALL = 31
+  };
   template <int FEAT> void pair_loop();
   template <int FEAT> void dispatch(int feat);
-  void gradient_pass();
+  template <bool VARH> void gradient_pass();
   void strength_pass();
   const char *closure_name() const;
   void allocate();

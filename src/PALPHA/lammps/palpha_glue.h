@@ -16,6 +16,7 @@
 #define LMP_PALPHA_GLUE_H
 
 #include "physics/palpha_material.h"
+#include "physics/smoothing_length_kernel.h"
 #include "physics/sph_pair_kernel.h"
 
 namespace LAMMPS_NS {
@@ -63,7 +64,22 @@ struct PairInfo {
   const double *signal_rate;    // largest signal rate 1/dt of the last evaluation (this rank)
   double *correction_fallbacks;    // kernel-correction fall-backs of the run (this rank; reset by the fix)
   const PairTable *pairs;          // pairs[itype * (ntypes + 1) + jtype] (h of a type: pairs[t * (ntypes + 1) + t])
+  int h_var;                       // 1: h per atom (fix sph/palpha field H), 0: h per type pair (pairs)
+  double h_min, h_max;             // bounds of the per-atom h
+  double h_eta;                    // initial h: 0 the type's h, > 0 eta (m/rho)^(1/d)
 };
+
+// The smoothing length of atom i and of the pair (i, j), for the styles
+// that read the pair's h (computes, fix sph/damage): H is fix sph/palpha's
+// per-atom field (owned and ghost atoms), used under h variable.
+inline double atom_h(const PairInfo &pi, const double *H, int itype, int i)
+{
+  return pi.h_var ? H[i] : pi.pairs[itype * (pi.ntypes + 1) + itype].k.h;
+}
+inline double pair_h(const PairInfo &pi, const double *H, int itype, int jtype, int i, int j)
+{
+  return pi.h_var ? palpha::pair_smoothing_length(H[i], H[j]) : pi.pairs[itype * (pi.ntypes + 1) + jtype].k.h;
+}
 
 }    // namespace palpha_glue
 }    // namespace LAMMPS_NS
