@@ -4,7 +4,8 @@
 """Work-precision of the accuracy settings on the planar compaction scene.
 
 examples/planar-compaction/in.planar-compaction (closure newton) at dx = 2e-4, 1e-4, 5e-5 m with
-each setting of SETTINGS (pair keywords through the example's `popts`, or h/dx through `hfac`).
+each setting of SETTINGS (pair keywords through the example's `popts`, or h/dx through `hfac`;
+`h variable` with h_max = 1.2 h0).
 For every run: the errors against the Rankine-Hugoniot solution (lammps_palpha.compaction:
 shock speed, precursor speed, plateau pressure and density), the peak of the layer-averaged
 pressure in the half of the compacted region next to the front (layers of width dx of
@@ -16,7 +17,7 @@ width (10-90 % of the alpha jump, in h) and LAMMPS's Loop time (1 rank, summed o
 the example). One run per case: errors are deterministic, times are of this machine and this
 run only (compare within the table).
 
-    .venv/bin/python bench/compaction_options.py            # 18 runs, a few minutes
+    .venv/bin/python bench/compaction_options.py            # 21 runs, a few minutes
     .venv/bin/python bench/compaction_options.py --quick    # dx 2e-4 and 1e-4 only
 Writes bench/results/compaction_options.{md,json} and doc/figures/compaction_options.png (or
 --out DIR); --replot redraws the figure from the .json.
@@ -45,6 +46,8 @@ SETTINGS = [    # label, popts, hfac
     ("viscosity 2 2", "viscosity 2 2", 1.3),
     ("viscosity 3 3", "viscosity 3 3", 1.3),
     ("h = 1.6 dx", "", 1.6),
+    # per-atom h, capped at 1.2 h0 (h only shrinks in this scene; the cap sets the ghost shell)
+    ("h variable", "h variable h_max {hmax!r}", 1.3),
 ]
 DXS = (2.0e-4, 1.0e-4, 5.0e-5)
 ALPHA0 = 1.275
@@ -88,7 +91,7 @@ def main():
             for dx in dxs:
                 # popts as one argument (LAMMPS takes it as one value with a space); the
                 # example's default is empty
-                extra = dict({"popts": popts} if popts else {}, hfac=hfac)
+                extra = dict({"popts": popts.format(hmax=1.2 * hfac * dx)} if popts else {}, hfac=hfac)
                 res, wall, log = cp.run(os.path.join(work, f"{label}-{dx}".replace(" ", "_")), dx=dx,
                                         extra_vars=extra)
                 loop = sum(float(t) for t in re.findall(r"Loop time of (\S+)", log))

@@ -1,3 +1,6 @@
+#!/usr/bin/env python
+# SPDX-License-Identifier: GPL-2.0-only
+# SPDX-FileCopyrightText: 2026 lammps-palpha developers
 """Neighbours and cost per particle-step of a compacting porous body, fixed h and per-atom h side by side.
 
 A pumice column (potentials/porous.palpha, alpha0 = 3.571; 160 x 4 x 4 atoms, dx 0.1 mm,
@@ -8,7 +11,7 @@ particle-step of the interval, from a second run of the same scene without the n
 compute (so the counting does not enter the timing; the least of three such runs per interval).
 Settings: h fixed (pair_coeff h), and h variable (h = 1.3 dx (rho_0/rho)^(1/3)) with the cap
 h_max at 1.2 and 2 times the initial h (the cap sets the ghost cutoff and the bins: what the
-per-atom h costs where it does not shrink). The timing runs of the settings alternate, so that
+per-atom h costs where it does not shrink), the latter also with neigh_modify binsize h0. The timing runs of the settings alternate, so that
 all see the same machine load. Results in bench/results/neighbour_growth.{md,json}, discussed in
 doc/lammps/validation.md, "Neighbours under compaction".
 
@@ -28,10 +31,12 @@ sys.path.insert(0, os.path.join(HERE, "..", "unittest", "lammps"))
 
 NX, DX, UP, EVERY, T_END = 160, 1.0e-4, 500.0, 200, 11.5e-6
 H0 = 1.3 * DX
-SETTINGS = [("h fixed", 0.0), ("h variable, h_max 1.2 h0", 1.2 * H0), ("h variable, h_max 2 h0", 2.0 * H0)]
+# label, h_max (0: h fixed), neigh_modify binsize (0: LAMMPS' default, half the list cutoff)
+SETTINGS = [("h fixed", 0.0, 0.0), ("h variable, h_max 1.2 h0", 1.2 * H0, 0.0),
+            ("h variable, h_max 2 h0", 2.0 * H0, 0.0), ("h variable, h_max 2 h0, binsize h0", 2.0 * H0, H0)]
 
 
-def scene(count: bool, h_max: float = 0.0) -> str:
+def scene(count: bool, h_max: float = 0.0, binsize: float = 0.0) -> str:
     hvar = h_max > 0.0
     out = ""
     if count:
@@ -60,7 +65,7 @@ create_atoms 1 box
 region pist block 0 4 0 4 0 4
 group piston region pist
 neighbor {0.3 * DX!r} bin
-neigh_modify every 1 delay 0 check yes
+neigh_modify every 1 delay 0 check yes {f"binsize {binsize!r}" if binsize > 0.0 else ""}
 pair_style sph/tillotson/palpha porosity newton {f"h variable h_max {h_max!r}" if hvar else ""}
 pair_coeff * * porous.palpha pumice
 pair_coeff * * h {H0!r}
@@ -106,13 +111,13 @@ def run(binary, env, work, text):
 def main():
     import lammps_cost
     binary, env = lammps_cost.lmp_env()
-    counts, timing, builds = {}, {k: [] for k, _ in SETTINGS}, {}
+    counts, timing, builds = {}, {k: [] for k, _, _ in SETTINGS}, {}
     with tempfile.TemporaryDirectory() as work:
-        for label, hm in SETTINGS:
-            counts[label], _ = run(binary, env, work, scene(True, hm))
+        for label, hm, bs in SETTINGS:
+            counts[label], _ = run(binary, env, work, scene(True, hm, bs))
         for _ in range(3):
-            for label, hm in SETTINGS:    # alternating: all settings see the same load
-                r, builds[label] = run(binary, env, work, scene(False, hm))
+            for label, hm, bs in SETTINGS:    # alternating: all settings see the same load
+                r, builds[label] = run(binary, env, work, scene(False, hm, bs))
                 timing[label].append(r)
     lines = ["# Neighbours and cost per particle-step, pumice column compacted by a 500 m/s piston: h fixed and h variable", "",
              "Command: `python bench/neighbour_growth.py` (160 x 4 x 4 atoms, dx 0.1 mm, h 1.3 dx = h0; h variable: "
@@ -122,7 +127,7 @@ def main():
              "all | compacted | virgin |", "|---|---|---|---|---|---|---|---|"]
     data = {}
     wall0 = None
-    for label, hm in SETTINGS:
+    for label, hm, bs in SETTINGS:
         a = counts[label]
         n = min(len(b) for b in timing[label])
         cost = np.min([np.diff(b[:n, 2]) / (b[1:n, 3] * EVERY) * 1e6 for b in timing[label]], axis=0)
@@ -134,11 +139,11 @@ def main():
             rows.append([a[k, 0], a[k, 1] * 1e6, nc, a[k, 4], a[k, 6] / nc if nc > 0 else float("nan"),
                          a[k, 8] / nv if nv > 0 else float("nan"),
                          cost[k - 1] if 0 < k <= len(cost) else float("nan")])
-        data[label] = {"h_max": hm, "steps": int(a[-1, 0]), "wall_s": wall, "builds": builds[label], "rows": rows}
+        data[label] = {"h_max": hm, "binsize": bs, "steps": int(a[-1, 0]), "wall_s": wall, "builds": builds[label], "rows": rows}
         last = rows[-1]
         lines.append(f"| {label} | {int(a[-1, 0])} | {wall:.2f} | {wall / wall0:.2f} | {builds[label]} | "
                      f"{last[3]:.1f} | {last[4]:.1f} | {last[5]:.1f} |")
-    for label, _ in SETTINGS:
+    for label, _, _ in SETTINGS:
         lines += ["", f"## {label}", "", "| step | time (us) | compacted atoms | mean neighbours: all | compacted | virgin | "
                   "cost of the interval before (us per particle-step) |", "|---|---|---|---|---|---|---|"]
         for r in data[label]["rows"]:

@@ -138,7 +138,7 @@ def test_h_follows_the_density_law(lammps, tmp_path, case):
     assert np.all((rows[:, 4] - rows[:, 3]) / rows[:, 2] < 5e-3), rows[:, 2:5]
     h1, h2 = res[1000][-1, 2], rows[-1, 2]
     # the geometric law h_0 (V/V_0)^(1/3) within 1 %: what separates the two is
-    # the lattice moment of the kernel (lambda = 0.9935 at h = 1.3 dx), 0.3 to 0.5 %
+    # the lattice moment of the kernel (lambda = 0.9935 at h = 1.3 dx), 0.2 to 0.5 %
     geo = H0 * L_end
     assert abs(h2 / geo - 1.0) < 1e-2, (h2, geo)
     # the discrete law (continuity sum on the lattice, independent Python) within
@@ -156,7 +156,7 @@ def test_h_follows_the_density_law(lammps, tmp_path, case):
 NB = 10
 
 
-def flow_scene(hvar, skin_dx=0.05, nsteps=300, every=10):
+def flow_scene(hvar, skin_dx=0.05, nsteps=300, every=1):
     """A jittered periodic block of basalt under a sinusoidal velocity field:
     compaction and expansion side by side (v_x = 2000 sin(2 pi x / L) m/s).
     LAMMPS' own rebuilds are off (every 10^6, check no): only fix sph/palpha's
@@ -232,7 +232,7 @@ def test_no_pair_is_missed(lammps, tmp_path, nprocs):
     L = NB * DX
     evaluated = {int(r[0]): r[1] for r in thermo_rows(log)}
     frames = dump_frames(str(tmp_path / "flow.dump"))
-    assert len(frames) == 31
+    assert len(frames) == 301    # every step: a list that is short of a pair for a single step shows
     h0 = frames[0][1]["c_st"]
     for step, d in frames:
         n, edge = brute_force_pairs(d, L, d["c_st"])
@@ -374,7 +374,26 @@ BAD = {
         "h variable h_max 0.0004", "") + "fix integrate all sph/palpha\npair_style sph/tillotson/palpha porosity newton h variable h_max 4e-4\n"
         "pair_coeff * * porous.palpha porous_aluminium porous_aluminium\npair_coeff * * h 2.6e-4\nrun 1\n",
         r"defined with h fixed but the pair style now has h variable"),
+    "neighbors before the first run": (GOOD + "compute nb all sph/palpha/atom neighbors\n"
+                                       "write_dump all custom x.dump id c_nb\n",
+                                       # LAMMPS stops it first; ours is the guard behind it
+                                       r"cannot be invoked before initialization by a run|"
+                                       r"the per-atom h \(h variable\) is set at the start of the first run"),
 }
+
+
+def test_fix_moving_atoms_after_the_check_is_named(lammps, tmp_path):
+    # fix wall/reflect moves atoms in post_integrate: defined after fix sph/palpha
+    # it would escape the rebuild check, and the log says so
+    text = GOOD.replace("boundary f p p", "boundary f p p") + "fix wall all wall/reflect xlo EDGE xhi EDGE\nrun 5\n"
+    rc, log = lammps.run(text, str(tmp_path))
+    assert rc == 0, log[-2000:]
+    assert "fix wall (wall/reflect) acts in post_integrate after it" in log, log[-2000:]
+    text = GOOD.replace("fix integrate all sph/palpha", "fix wall all wall/reflect xlo EDGE xhi EDGE\n"
+                        "fix integrate all sph/palpha") + "run 5\n"
+    rc, log = lammps.run(text, str(tmp_path / "before"))
+    assert rc == 0, log[-2000:]
+    assert "acts in post_integrate after it" not in log
 
 
 @pytest.mark.parametrize("name", sorted(BAD))
@@ -384,3 +403,53 @@ def test_bad_input_names_the_problem(lammps, tmp_path, name):
     rc, log = lammps.run(text, str(tmp_path))
     assert rc != 0, log[-1500:]
     assert "ERROR" in log and re.search(pattern, log), (name, log[-1500:])
+
+
+# ---------------------------------------------------------------------------
+# 5. with the other options of the pair
+# ---------------------------------------------------------------------------
+
+OPTIONS = {
+    "rate closure": ("porous_aluminium", "porosity rate", ""),
+    "correction and balsara": ("porous_aluminium", "porosity newton correction yes balsara yes", ""),
+    "artificial stress": ("porous_aluminium", "porosity newton artificial_stress 0.3 4", ""),
+    "strength and damage": ("al_strong", "porosity none", "fix dmg all sph/damage seed 3 growth grady-kipp\n"),
+}
+
+
+@pytest.mark.parametrize("name", sorted(OPTIONS))
+def test_options_with_variable_h(lammps, tmp_path, name):
+    # every per-pair option reads h_ij and every per-particle one h_i: a
+    # collision with h variable conserves momentum to round-off and energy to
+    # the integrator's order with each of them (the bounds of test_conservation)
+    mat, popts, extra = OPTIONS[name]
+    if mat == "al_strong":
+        from test_strength import material
+        material(tmp_path / "al.palpha", extra="  shear_modulus 2.6e10\n  yield von_mises\n  Y0 2.76e8\n"
+                                              "  weibull_k 1e29\n  weibull_m 9\n")
+        base = block_scene(closure="none", material="aluminium", file="al.palpha",
+                           velocity="velocity a set 100.0 0.0 0.0 units box\nvelocity b set -100.0 0.0 0.0 units box")
+        base = base.replace("pair_coeff * * al.palpha aluminium aluminium", "pair_coeff * * al.palpha al_strong al_strong")
+        base = base.replace("porosity none", "porosity newton")
+    else:
+        base = block_scene(velocity="velocity a set 300.0 0.0 0.0 units box\nvelocity b set -300.0 0.0 0.0 units box")
+    text = variable(base, 4.0e-4).replace("porosity newton", popts, 1) + extra + """
+variable eint atom mass*d_palpha_e
+compute eint all reduce sum v_eint
+compute hh all sph/palpha/atom h
+compute hmin all reduce min c_hh
+compute hmax all reduce max c_hh
+variable px equal mass(all)*vcm(all,x)
+thermo 50
+thermo_style custom step ke c_eint v_px c_hmin c_hmax
+thermo_modify format float %.15g
+run 300
+"""
+    rc, log = lammps.run(text, str(tmp_path))
+    assert rc == 0, log[-3000:]
+    rows = thermo_rows(log)
+    first, last = rows[0], rows[-1]
+    pscale = 2.0 * first[1] / (100.0 if mat == "al_strong" else 300.0)    # sum |p_i| = 2 KE / |v|
+    assert abs(last[3] - first[3]) <= 1e-12 * pscale, (first[3], last[3], pscale)
+    assert abs(last[1] + last[2] - first[1] - first[2]) < 5e-3 * first[1], (first, last)
+    assert rows[:, 4].min() < (1.0 - 1e-3) * rows[1:, 5].max()    # h moved (0.6 % in the solid aluminium)

@@ -152,8 +152,16 @@ void ComputeSPHFragments::find()
   const int *mask = atom->mask, *type = atom->type;
   const tagint *tag = atom->tag;
   double **x = atom->x;
-  // the state of this step reaches the ghosts: positions, damage, group (as the id 0)
+  // the state of this step reaches the ghosts: positions, h, damage, group (as the id 0)
   comm->forward_comm();
+  hatom = nullptr;
+  if (pinfo->h_var) {
+    auto sfixes = modify->get_fix_by_style(palpha_glue::FIX_STYLE);
+    if (sfixes.empty()) error->all(FLERR, "Compute sph/fragments with h variable requires fix sph/palpha");
+    auto *state = static_cast<FixSPHPalpha *>(sfixes.front());
+    state->forward_h("Compute sph/fragments");
+    hatom = state->field(FixSPHPalpha::H);
+  }
   const double *dact = damage ? damage->acting() : nullptr;
   for (int i = 0; i < nlocal; ++i) dmg[i] = dact ? dact[i] : 0.0;
   comm_src = dmg;
@@ -166,12 +174,6 @@ void ComputeSPHFragments::find()
   const int inum = list->inum;
   const int *ilist = list->ilist, *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
-  if (pinfo->h_var) {
-    auto sfixes = modify->get_fix_by_style(palpha_glue::FIX_STYLE);
-    if (sfixes.empty()) error->all(FLERR, "Compute sph/fragments with h variable requires fix sph/palpha");
-    hatom = static_cast<FixSPHPalpha *>(sfixes.front())->field(FixSPHPalpha::H);
-  } else
-    hatom = nullptr;
   auto linked = [&](int i, int j, double &r2out) {
     const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
     const double r2 = dx * dx + dy * dy + dz * dz;

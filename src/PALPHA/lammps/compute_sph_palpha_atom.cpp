@@ -131,10 +131,11 @@ void ComputeSPHPalphaAtom::count_neighbors()
     memory->create(count, ncount, "sph/palpha/atom:count");
   }
   comm->forward_comm();
-  neighbor->build_one(list);
   const auto *pi = static_cast<const palpha_glue::PairInfo *>(pinfo);
-  // ghosts hold the h of the last force evaluation (the pair's forward
-  // communication), the same as their owners
+  // the ghosts' h from their owners (between runs the pair's last forward
+  // communication may be older than the ghosts)
+  if (pi->h_var) fix->forward_h("Compute sph/palpha/atom neighbors");
+  neighbor->build_one(list);
   const double *H = pi->h_var ? fix->field(F::H) : nullptr;
   const int *type = atom->type;
   double **x = atom->x;

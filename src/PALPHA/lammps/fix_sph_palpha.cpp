@@ -216,12 +216,12 @@ FixSPHPalpha::FixSPHPalpha(LAMMPS *lmp, int narg, char **arg) :
   layout_ = pi->layout;
   strength_ = pi->strength;
   hvar_ = pi->h_var;
-  hclamped_warned = 0;
   // per-atom h grows the atoms' radii between list builds, which LAMMPS'
   // distance check does not see: this fix asks for the rebuilds itself
   // (post_integrate)
   force_reneighbor = hvar_;
   next_reneighbor = -1;
+  comm_forward = hvar_ ? 1 : 0;    // forward_h()
   npersist = 0;
   for (int f = 0; f < NFIELD; ++f) {
     if (!(specs[f].layouts & (1 << layout_))) continue;
@@ -272,7 +272,9 @@ FixSPHPalpha::~FixSPHPalpha()
 int FixSPHPalpha::setmask()
 {
   int mask = INITIAL_INTEGRATE | FINAL_INTEGRATE | END_OF_STEP;
-  if (hvar_) mask |= POST_INTEGRATE | POST_NEIGHBOR;
+  // (pre_exchange: only for setup_pre_exchange, where h is set before the
+  // setup's exchange, borders and list build)
+  if (hvar_) mask |= PRE_EXCHANGE | POST_INTEGRATE | POST_NEIGHBOR;
   return mask;
 }
 
@@ -337,25 +339,58 @@ void FixSPHPalpha::init()
   if (hvar_) {
     if (!atom->radius_flag)
       error->all(FLERR, "Fix sph/palpha: h variable needs atom_style sphere (the radius holds h)");
-    // h of every atom from its density (a density set by hand moves it too);
-    // the first time, from the type's h or from eta (m/rho)^(1/d)
-    int nclamp = 0;
-    for (int i = 0; i < atom->nlocal; ++i) {
-      const bool fresh = !(arr[HK][i] > 0.0);
-      set_h(i, fresh);
-      if (fresh && (arr[H][i] == pi->h_max || arr[H][i] == pi->h_min)) ++nclamp;
+    // the rebuild check of post_integrate sees the atoms as the fixes before
+    // it in the post_integrate list leave them; one after it that moves atoms
+    // there (fix wall/reflect) would escape the check
+    bool after = false;
+    for (int k = 0; k < modify->nfix; ++k) {
+      Fix *f = modify->fix[k];
+      if (f == this) {
+        after = true;
+        continue;
+      }
+      if (after && (modify->fmask[k] & POST_INTEGRATE) && comm->me == 0)
+        error->warning(FLERR,
+                       "Fix sph/palpha with h variable: fix {} ({}) acts in post_integrate after it; atoms it "
+                       "moves there are not seen by the neighbour-list rebuild check (define it before fix "
+                       "sph/palpha)",
+                       f->id, f->style);
     }
-    int all = 0;
-    MPI_Allreduce(&nclamp, &all, 1, MPI_INT, MPI_SUM, world);
-    if (all > 0 && !hclamped_warned && comm->me == 0)
-      error->warning(FLERR,
-                     "Fix sph/palpha: {} atoms start with h at a bound (h_min {:g}, h_max {:g}): their h "
-                     "from h_init is outside [h_min, h_max]",
-                     all, pi->h_min, pi->h_max);
-    if (all > 0) hclamped_warned = 1;
   }
   // a state set by hand (set, Python) is checked before any force sees it
   scan_state();
+}
+
+/* ----------------------------------------------------------------------
+   h of every atom from its density (a density set by hand moves it too),
+   the first time from the type's h or from eta (m/rho)^(1/d), before the
+   setup's exchange, borders and list build (under KOKKOS this hook is
+   wrapped by the host/device synchronisation of the radius; init() is not)
+------------------------------------------------------------------------- */
+
+void FixSPHPalpha::setup_pre_exchange()
+{
+  if (!hvar_) return;
+  refresh_custom();
+  const palpha_glue::PairInfo *pi = info();
+  const int dim = domain->dimension;
+  int nclamp = 0;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    const bool fresh = !(arr[HK][i] > 0.0);
+    set_h(i, fresh);
+    if (fresh && arr[RHO][i] >= palpha::RHO_TINY) {
+      // the unclamped initial h, strictly outside the bounds
+      const double raw = arr[HK][i] / palpha::dim_root(dim, arr[RHO][i]);
+      if (raw > pi->h_max || raw < pi->h_min) ++nclamp;
+    }
+  }
+  int all = 0;
+  MPI_Allreduce(&nclamp, &all, 1, MPI_INT, MPI_SUM, world);
+  if (all > 0 && comm->me == 0)
+    error->warning(FLERR,
+                   "Fix sph/palpha: {} atoms start with h at a bound (h_min {:g}, h_max {:g}): their h from "
+                   "h_init is outside [h_min, h_max]",
+                   all, pi->h_min, pi->h_max);
 }
 
 /* ----------------------------------------------------------------------
@@ -395,21 +430,53 @@ void FixSPHPalpha::post_integrate()
     set_h(i, !(arr[HK][i] > 0.0));    // (an atom added in this run gets its initial h)
     const double d = palpha::neighbour_drift(x[i][0] - arr[XB][i], x[i][1] - arr[YB][i], x[i][2] - arr[ZB][i],
                                              arr[H][i], arr[HB][i]);
-    if (d > dmax || d != d) dmax = d != d ? palpha::P_HUGE : d;
+    if (d > dmax) dmax = d;    // (NaN: left to the state check, which names the atom)
   }
   double all = 0.0;
   MPI_Allreduce(&dmax, &all, 1, MPI_DOUBLE, MPI_MAX, world);
   // the images across periodic boundaries move with the box (fix deform):
-  // bound their shift by the change of the box corners and tilts
+  // bound their shift by the change of the box corners and tilts, times the
+  // number of periods an image can lie away (more than one when the ghost
+  // cutoff exceeds the box)
   double box = 0.0;
   if (domain->box_change) {
-    for (int k = 0; k < 3; ++k)
-      box += std::fabs(domain->boxlo[k] - box_build[k]) + std::fabs(domain->boxhi[k] - box_build[3 + k]);
+    const int per[3] = {domain->xperiodic, domain->yperiodic, domain->zperiodic};
+    int nimg = 1;
+    for (int k = 0; k < 3; ++k) {
+      const int n = per[k] ? static_cast<int>(std::ceil(neighbor->cutneighmax / domain->prd[k])) : 1;
+      box += n * (std::fabs(domain->boxlo[k] - box_build[k]) + std::fabs(domain->boxhi[k] - box_build[3 + k]));
+      nimg = std::max(nimg, n);
+    }
     if (domain->triclinic)
-      box += std::fabs(domain->xy - box_build[6]) + std::fabs(domain->xz - box_build[7]) +
-          std::fabs(domain->yz - box_build[8]);
+      box += nimg * (std::fabs(domain->xy - box_build[6]) + std::fabs(domain->xz - box_build[7]) +
+                     std::fabs(domain->yz - box_build[8]));
   }
   if (2.0 * all + box > neighbor->skin) next_reneighbor = update->ntimestep;
+}
+
+void FixSPHPalpha::forward_h(const char *who)
+{
+  if (!hvar_) return;
+  refresh_custom();
+  int unset = 0;
+  for (int i = 0; i < atom->nlocal; ++i)
+    if (!(arr[H][i] > 0.0)) unset = 1;
+  int any = 0;
+  MPI_Allreduce(&unset, &any, 1, MPI_INT, MPI_MAX, world);
+  if (any)
+    error->all(FLERR, "{}: the per-atom h (h variable) is set at the start of the first run; run 0 sets it", who);
+  comm->forward_comm(this);
+}
+
+int FixSPHPalpha::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/, int * /*pbc*/)
+{
+  for (int k = 0; k < n; ++k) buf[k] = arr[H][list[k]];
+  return n;
+}
+
+void FixSPHPalpha::unpack_forward_comm(int n, int first, double *buf)
+{
+  for (int k = 0; k < n; ++k) arr[H][first + k] = buf[k];
 }
 
 void FixSPHPalpha::setup_post_neighbor()

@@ -124,6 +124,7 @@ class FixSPHPalpha : public Fix {
   void final_integrate() override;
   void end_of_step() override;
   void post_integrate() override;
+  void setup_pre_exchange() override;
   void setup_post_neighbor() override;
   void post_neighbor() override;
   void post_run() override;
@@ -147,6 +148,12 @@ class FixSPHPalpha : public Fix {
   int layout() const { return layout_; }
   int strength() const { return strength_; }
   int h_variable() const { return hvar_; }
+  // h variable: the ghosts' h brought up to date from their owners, for a
+  // style that reads h outside the pair's force evaluation (a compute at
+  // output or between runs); an error if h is not set yet (before the first run)
+  void forward_h(const char *who);
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
   // fields sent to ghosts before the pair loop / summed back after it, in a fixed order
   const std::vector<int> &forward_fields() const { return forward; }
   const std::vector<int> &reverse_fields() const { return reverse; }
@@ -165,7 +172,6 @@ class FixSPHPalpha : public Fix {
   int layout_;
   int strength_;
   int hvar_;                       // per-atom h (pair keyword h variable)
-  int hclamped_warned;             // the first clamped initial h was reported
   double box_build[9];             // boxlo, boxhi, xy xz yz at the last neighbour-list build
   int active[NFIELD];
   int custom[NFIELD];    // index of the atom custom vector, -1 if private

@@ -159,6 +159,7 @@ void PairSPHTillotsonPalpha::allocate()
   types.assign(n + 1, palpha_glue::TypeTable());
   names.assign(n + 1, std::string());
   pairs.assign(static_cast<size_t>(nt1) * nt1, palpha_glue::PairTable());
+  cross_set.assign(static_cast<size_t>(nt1) * nt1, 0);
   update_info();
 }
 
@@ -427,10 +428,14 @@ void PairSPHTillotsonPalpha::coeff(int narg, char **arg)
     if (!(h > 0.0) || !std::isfinite(h))
       error->all(FLERR, "pair_coeff h must be a positive length (m), got {}", arg[3]);
     int count = 0;
+    // a command whose type ranges do not overlap sets cross-type pairs only
+    // (pair_coeff 1 2 h ...): an explicit h_ij, which h variable cannot use
+    const bool cross_only = ihi < jlo || jhi < ilo;
     for (int i = ilo; i <= ihi; ++i)
       for (int j = std::max(jlo, i); j <= jhi; ++j) {
         pairs[i * nt1 + j].h_set = h;
         setflag[i][j] = 1;
+        cross_set[i * nt1 + j] = cross_only ? 1 : 0;
         ++count;
       }
     if (count == 0) error->all(FLERR, "Incorrect args for pair coefficients: no type pair selected");
@@ -531,11 +536,12 @@ void PairSPHTillotsonPalpha::init_style()
                         "holds h for the size neighbour list), got atom_style {}",
                  atom->atom_style);
     const int n = atom->ntypes;
-    // a cross-type h other than the mean of the two types' (pair_coeff * * h
-    // sets them equal) would be ignored: refused instead
-    for (int i = 1; i <= n; ++i)
+    // an explicit cross-type h (pair_coeff I J h with I != J only) other
+    // than the mean of the two types' would be ignored: refused instead
+    // (with h_init eta the types' h are not used either)
+    for (int i = 1; i <= n && h_eta == 0.0; ++i)
       for (int j = i + 1; j <= n; ++j)
-        if (setflag[i][j] && setflag[i][i] && setflag[j][j]) {
+        if (cross_set[i * nt1 + j] && setflag[i][i] && setflag[j][j]) {
           const double mean = palpha::pair_smoothing_length(pairs[i * nt1 + i].h_set, pairs[j * nt1 + j].h_set);
           if (std::fabs(pairs[i * nt1 + j].h_set - mean) > 1.0e-12 * mean)
             error->all(FLERR, "Pair style sph/tillotson/palpha: with h variable a pair interacts with "

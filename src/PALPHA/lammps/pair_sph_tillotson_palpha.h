@@ -76,6 +76,7 @@ class PairSPHTillotsonPalpha : public Pair {
   std::vector<std::string> names;               // material name by type (host only)
   std::string material_file;
   std::vector<palpha_glue::PairTable> pairs;    // per type pair, filled by init_one
+  std::vector<char> cross_set;                  // h_ij set by a pair_coeff for cross-type pairs only
   std::vector<double> prho2;                    // P/rho^2 per owned and ghost atom of this evaluation
   std::vector<palpha::Sym3> srho2;              // S/rho^2 per owned and ghost atom (strength)
   std::vector<palpha::Sym3> rstress;            // artificial stress R per owned and ghost atom
