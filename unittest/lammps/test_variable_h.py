@@ -196,9 +196,10 @@ run {nsteps}
 """
 
 
-def brute_force_pairs(d, L, h):
-    """Unique pairs with r < h_i + h_j in the periodic box (k-d tree)."""
-    pos = np.mod(np.stack([d["x"], d["y"], d["z"]], axis=1), L)
+def brute_force_pairs(d, L, h, lo=0.0):
+    """Unique pairs with r < h_i + h_j in the periodic box of side(s) L from lo (k-d tree)."""
+    L = np.asarray(L, dtype=float) * np.ones(3)
+    pos = np.mod(np.stack([d["x"], d["y"], d["z"]], axis=1) - lo, L)
     tree = cKDTree(pos, boxsize=L)
     pairs = tree.query_pairs(r=2.0 * h.max() * (1 + 1e-12), output_type="ndarray")
     dv = pos[pairs[:, 0]] - pos[pairs[:, 1]]
@@ -217,9 +218,12 @@ def dump_frames(path):
     while k < len(lines):
         step = int(lines[k + 1])
         n = int(lines[k + 3])
+        bounds = np.array([[float(v) for v in lines[k + 5 + a].split()[:2]] for a in range(3)])
         head = lines[k + 8].split()[2:]
         data = np.array([[float(v) for v in ln.split()] for ln in lines[k + 9:k + 9 + n]])
-        frames.append((step, {c: data[:, i] for i, c in enumerate(head)}))
+        frame = {c: data[:, i] for i, c in enumerate(head)}
+        frame["lo"], frame["box"] = bounds[:, 0], bounds[:, 1] - bounds[:, 0]
+        frames.append((step, frame))
         k += 9 + n
     return frames
 
@@ -245,6 +249,31 @@ def test_no_pair_is_missed(lammps, tmp_path, nprocs):
     assert hs.min() < 0.95 * H0 and hs.max() > 1.05 * H0    # compaction and expansion (0.88 and 1.19 H0)
     builds = int(log.split("Neighbor list builds =")[1].split()[0])
     assert 3 <= builds < 300, builds    # rebuilt when needed, not at every step
+
+
+def test_no_pair_is_missed_when_only_the_box_moves(lammps, tmp_path):
+    # the box term of the trigger alone: atoms at rest, the periodic box
+    # shrinking under fix deform remap none (the images approach, the atoms
+    # barely move at first), LAMMPS' own rebuilds off
+    (tmp_path / "solids.palpha").write_text(open(os.path.join(POTENTIALS, "solids.palpha")).read())
+    text = flow_scene(True, nsteps=200).replace("velocity all set v_vx 0.0 0.0",
+                                                "fix box all deform 1 x final 0.0 $(0.9*lx) units box remap none")
+    text = text.replace("fix integrate all sph/palpha cfl 0.3", "fix integrate all sph/palpha adapt no\ntimestep 5e-9")
+    rc, log = lammps.run(text, str(tmp_path))
+    assert rc == 0, log[-3000:]
+    evaluated = {int(r[0]): r[1] for r in thermo_rows(log)}
+    frames = dump_frames(str(tmp_path / "flow.dump"))
+    assert len(frames) == 201
+    for k, (step, d) in enumerate(frames):
+        # the evaluation of a step sees the box of the step before: fix deform
+        # changes it at the end of the step, after the forces (and the dump
+        # shows the changed box)
+        prev = frames[max(k - 1, 0)][1]
+        n, edge = brute_force_pairs(d, prev["box"], d["c_st"], lo=prev["lo"])
+        assert edge == 0
+        assert evaluated[step] == n, (step, evaluated[step], n)
+    L0, L1 = frames[0][1]["box"][0], frames[-1][1]["box"][0]
+    assert L1 < L0 - 2 * 0.05 * DX    # the images moved by more than the skin
 
 
 def test_missed_pairs_are_detected_without_the_trigger(lammps, tmp_path):
