@@ -346,23 +346,26 @@ def bar():
 
 def test_ranks_agree_to_round_off(lammps, tmp_path):
     res = {}
-    for n in (1, 2, 4):
-        text = bar() + "write_dump all custom start.dump id x y z modify sort id format float %.17g\nrun 300\n" + \
+    for n in (1, 2, 4, "2 newton off"):
+        np_ = 2 if isinstance(n, str) else n
+        text = ("newton off\n" if isinstance(n, str) else "") + bar() + \
+            "write_dump all custom start.dump id x y z modify sort id format float %.17g\nrun 300\n" + \
             DUMP.format(name="end.dump")
-        rc, log = lammps.run(text, str(tmp_path / f"np{n}"), nprocs=n)
+        rc, log = lammps.run(text, str(tmp_path / f"np{n}".replace(" ", "_")), nprocs=np_)
         assert rc == 0, log[-3000:]
-        assert f"{n} by 1 by 1 MPI processor grid" in log
-        s = read_dump(str(tmp_path / f"np{n}" / "start.dump"))
-        e = read_dump(str(tmp_path / f"np{n}" / "end.dump"))
+        assert f"{np_} by 1 by 1 MPI processor grid" in log
+        s = read_dump(str(tmp_path / f"np{n}".replace(" ", "_") / "start.dump"))
+        e = read_dump(str(tmp_path / f"np{n}".replace(" ", "_") / "end.dump"))
         site = np.round(np.stack([s["x"], s["y"], s["z"]], axis=1) / 2.0e-4, 3)
         order = np.lexsort(site.T[::-1])
         res[n] = {f: e[f][order] for f in FIELDS}
     # compacted (alpha0 = 1.275): h down to 0.92 of the virgin h
     assert np.min(res[1]["d_palpha_h"]) < 0.95 * np.max(res[1]["d_palpha_h"])
-    for n in (2, 4):
+    for n in (2, 4, "2 newton off"):
         for f in FIELDS:
             a, b = res[1][f], res[n][f]
-            # round-off of different summation orders, as for fixed h
+            # round-off of different summation orders, as for fixed h (newton off: the
+            # half size list without newton, every cross-rank pair on both ranks)
             assert np.max(np.abs(a - b)) <= 1e-9 * np.max(np.abs(a)), (n, f)
 
 
@@ -423,6 +426,12 @@ def test_fix_moving_atoms_after_the_check_is_named(lammps, tmp_path):
     rc, log = lammps.run(text, str(tmp_path / "before"))
     assert rc == 0, log[-2000:]
     assert "acts in post_integrate after it" not in log
+
+
+def test_a_cap_far_above_h_is_named(lammps, tmp_path):
+    rc, log = lammps.run(bad("h_max 0.0004", "h_max 0.002") + "run 1\n", str(tmp_path))
+    assert rc == 0, log[-2000:]
+    assert "h_max 0.002 is 7.7 times the largest initial h 0.00026" in log, log[-2000:]
 
 
 @pytest.mark.parametrize("name", sorted(BAD))

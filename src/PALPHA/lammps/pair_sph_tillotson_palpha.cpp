@@ -549,6 +549,16 @@ void PairSPHTillotsonPalpha::init_style()
                               "types' h and is not used: remove it", i, j, pairs[i * nt1 + j].h_set, mean);
         }
     neighbor->add_request(this, NeighConst::REQ_SIZE);
+    // a cap far above the initial h is paid for in ghosts and bins at every step
+    double hmax_type = 0.0;
+    for (int t = 1; t <= n; ++t)
+      if (setflag[t][t]) hmax_type = std::max(hmax_type, pairs[t * nt1 + t].h_set);
+    if (h_eta == 0.0 && hmax_type > 0.0 && h_max > 4.0 * hmax_type && comm->me == 0)
+      error->warning(FLERR,
+                     "Pair style sph/tillotson/palpha: h_max {:g} is {:.1f} times the largest initial h {:g}: the "
+                     "ghost cutoff 2 h_max and the neighbour bins grow with it (its cost: "
+                     "doc/lammps/validation.md, \"Neighbours under compaction\")",
+                     h_max, h_max / hmax_type, hmax_type);
   } else
     neighbor->add_request(this);
   if (summary_due && comm->me == 0) print_summary();
