@@ -227,6 +227,7 @@ run 150
 """
     rc, log = lammps.run(cont + out.format(name="c.dump"), d, name="in.cont")
     assert rc == 0, log[-3000:]
+    assert "written with seed" not in log
     c = dump.read(os.path.join(d, "c.dump"))[0]
     cols = ["x", "vx", "f_dmg[1]", "f_dmg[2]", "f_dmg[4]"] + (["f_dmg[6]", "f_dmg[11]"] if growth else [])
     for col in cols:
@@ -237,6 +238,11 @@ run 150
     other = "fix dmg all sph/damage seed 12345 dlimit 0.1" + ("" if growth else " growth grady-kipp")
     rc, log = lammps.run(cont.replace(fixline, other), d, name="in.other")
     assert rc != 0 and "the restart file was written with growth" in log, log[-1500:]
+    # another seed continues differently: said once, and the run goes on
+    rc, log = lammps.run(cont.replace("seed 12345", "seed 777").replace("run 150", "run 5"), d, name="in.seed")
+    assert rc == 0, log[-1500:]
+    assert "the restart file was written with seed 12345, this fix has seed 777" in log, log[-1500:]
+    assert ("every later flaw activation" in log) == bool(growth)
 
 
 def test_no_damage_scene_bitwise_unchanged(lammps, tmp_path, mat):

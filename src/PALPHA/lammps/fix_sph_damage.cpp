@@ -318,7 +318,11 @@ double FixSPHDamage::local_dt_limit() const
 /* ----------------------------------------------------------------------
    global restart: the largest growth rate of the last step (all ranks), so
    that the first step after read_restart has the limit the uninterrupted
-   run had (the global limit is the minimum over ranks of dlimit/rate_max)
+   run had (the global limit is the minimum over ranks of dlimit/rate_max);
+   the growth law (another law cannot read the per-atom state) and the seed
+   (another seed continues differently: the flaws of atoms created later,
+   and under grady-kipp every later activation)
+   [version, nflaw, rate_max, growth, seed]
 ------------------------------------------------------------------------- */
 
 void FixSPHDamage::write_restart(FILE *fp)
@@ -326,25 +330,35 @@ void FixSPHDamage::write_restart(FILE *fp)
   double all = 0.0;
   MPI_Allreduce(&rate_max, &all, 1, MPI_DOUBLE, MPI_MAX, world);
   if (comm->me == 0) {
-    const double list[4] = {static_cast<double>(RESTART_VERSION), static_cast<double>(nflaw), all,
-                            static_cast<double>(growth)};
-    const int size = 4 * sizeof(double);
+    // (the seed is a positive int of the input: exact as a double)
+    const double list[5] = {static_cast<double>(GLOBAL_RESTART_VERSION), static_cast<double>(nflaw), all,
+                            static_cast<double>(growth), static_cast<double>(seed)};
+    const int size = 5 * sizeof(double);
     fwrite(&size, sizeof(int), 1, fp);
-    fwrite(list, sizeof(double), 4, fp);
+    fwrite(list, sizeof(double), 5, fp);
   }
 }
 
 void FixSPHDamage::restart(char *buf)
 {
   const double *list = reinterpret_cast<const double *>(buf);
-  if (static_cast<int>(list[0]) != RESTART_VERSION)
-    error->all(FLERR, "Fix sph/damage: restart record version {} (this plugin reads {})",
-               static_cast<int>(list[0]), RESTART_VERSION);
+  const int version = static_cast<int>(list[0]);
+  if (version != GLOBAL_RESTART_VERSION && version != 2)
+    error->all(FLERR, "Fix sph/damage: restart record version {} (this plugin reads 2 and {})", version,
+               GLOBAL_RESTART_VERSION);
   if (static_cast<int>(list[3]) != growth)
     error->all(FLERR, "Fix sph/damage: the restart file was written with growth {}, this fix has growth {} "
                       "(the stored state of the two laws differs)",
                growth_name(static_cast<int>(list[3])), growth_name(growth));
   rate_max = list[2];
+  if (version >= 3 && static_cast<unsigned long long>(list[4]) != seed && comm->me == 0)
+    error->warning(FLERR,
+                   "Fix sph/damage: the restart file was written with seed {}, this fix has seed {}: the run "
+                   "continues with the stored flaws but draws {} with the new seed, so it leaves the "
+                   "trajectory of an uninterrupted run",
+                   static_cast<unsigned long long>(list[4]), seed,
+                   growth == GRADY_KIPP ? "every later flaw activation and the flaws of atoms created later"
+                                        : "the flaws of atoms created later");
 }
 
 /* ----------------------------------------------------------------------

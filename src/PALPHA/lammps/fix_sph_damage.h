@@ -66,7 +66,8 @@ class FixSPHDamage : public Fix {
   // flaw sequence (next threshold, volume at assignment, u of the next flaw)
   // and the crack sums (damage_kernel.h)
   enum GradyKippColumn { G_EPS_NEXT = 0, G_VOL, G_U, G_A1, G_A2, G_A3, G_NCOL };
-  static constexpr int RESTART_VERSION = 2;
+  static constexpr int RESTART_VERSION = 2;           // per-atom record
+  static constexpr int GLOBAL_RESTART_VERSION = 3;    // global record (3: with the seed; 2 is read too)
   // what `assigned` holds
   static constexpr double NOT_ASSIGNED = 0.0, WEIBULL = 1.0, NO_FLAWS = 2.0;
 
