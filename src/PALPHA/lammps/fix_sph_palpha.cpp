@@ -931,7 +931,7 @@ void FixSPHPalpha::set_arrays(int i)
   refresh_custom();
   init_atom(i);
   // an atom added during a run (fix deposit, pour) needs its h before the
-  // next list build; before a run, init() sets it once the masses are final
+  // next list build; before a run, setup_pre_exchange() sets it once the masses are final
   if (hvar_ && update->whichflag != 0) set_h(i, true);
 }
 
