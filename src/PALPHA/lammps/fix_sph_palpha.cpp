@@ -377,6 +377,12 @@ void FixSPHPalpha::setup_pre_exchange()
   int nclamp = 0;
   for (int i = 0; i < atom->nlocal; ++i) {
     const bool fresh = !(arr[HK][i] > 0.0);
+    // density summation: rho between runs is the sum over h as it was (the
+    // h of the last evaluation, restart included); a new h would change it
+    if (pi->density_sum && !fresh && arr[H][i] > 0.0) {
+      atom->radius[i] = arr[H][i];
+      continue;
+    }
     set_h(i, fresh);
     if (fresh && arr[RHO][i] >= palpha::RHO_TINY) {
       // the unclamped initial h, strictly outside the bounds
@@ -618,9 +624,12 @@ void FixSPHPalpha::final_integrate()
   double *rho = arr[RHO], *e = arr[ENERGY], *drc = arr[DRHO_C], *dec = arr[DE_C];
   double *ax = arr[AX], *ay = arr[AY], *az = arr[AZ];
   const double *drho = arr[DRHO], *de = arr[DE];
-  const palpha_glue::PairInfo *pi = (layout_ == RATE_LAYOUT || strength_) ? info() : nullptr;
+  const palpha_glue::PairInfo *pi = info();
   const double *dmg = damage ? damage->acting() : nullptr;    // the yield of damaged material
   double ramax = 0.0;
+  // density summation: rho is that of the positions x_{n+1} (the pair summed
+  // it in this step's force evaluation); the corrector would only move it off
+  const bool rho_corrector = !pi->density_sum;
 
   for (int i = 0; i < nlocal; ++i) {
     if (!(mask[i] & groupbit)) continue;
@@ -633,7 +642,7 @@ void FixSPHPalpha::final_integrate()
     ay[i] = a1;
     az[i] = a2;
     const double rdot = 0.5 * (drc[i] + drho[i]), edot = 0.5 * (dec[i] + de[i]);
-    rho[i] += hdt * (drho[i] - drc[i]);
+    if (rho_corrector) rho[i] += hdt * (drho[i] - drc[i]);
     e[i] += hdt * (de[i] - dec[i]);
     drc[i] = drho[i];
     dec[i] = de[i];

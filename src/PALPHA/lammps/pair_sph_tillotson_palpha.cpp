@@ -108,7 +108,8 @@ int unpack_sym3(palpha::Sym3 &a, const double *buf, int m)
 // record (the first plugin wrote the closure there, 0..3, and the raw bytes
 // of its parameter structs: such files are refused).
 constexpr int RESTART_MAGIC = -7420;
-constexpr int RESTART_VERSION = 4;    // 4: h variable; 3: artificial_stress, correction, balsara (2, 3 are read with them off)
+// 5: density; 4: h variable; 3: artificial_stress, correction, balsara (2-4 are read with the newer ones off)
+constexpr int RESTART_VERSION = 5;
 }    // namespace
 
 /* ---------------------------------------------------------------------- */
@@ -203,6 +204,7 @@ void PairSPHTillotsonPalpha::update_info()
   info.h_min = h_min;
   info.h_max = h_max;
   info.h_eta = h_eta;
+  info.density_sum = density_sum;
 }
 
 void *PairSPHTillotsonPalpha::extract(const char *name, int &dim)
@@ -248,6 +250,7 @@ void PairSPHTillotsonPalpha::set_defaults()
   h_min = 0.0;
   h_max = 0.0;
   h_eta = 0.0;
+  density_sum = 0;
 }
 
 void PairSPHTillotsonPalpha::settings(int narg, char **arg)
@@ -284,6 +287,15 @@ void PairSPHTillotsonPalpha::settings(int narg, char **arg)
     if (v < lo || v > hi)
       error->all(FLERR, "Pair style sph/tillotson/palpha: {} must be {}, got {}", key, range, arg[iarg + 1]);
     return v;
+  };
+  // a keyword with two named values: 0 for `off`, 1 for `on` (`what` names it in the message)
+  auto two_way = [&](const std::string &key, const char *what, const char *off, const char *on) {
+    need(1, key);
+    const std::string v = arg[iarg + 1];
+    if (v != off && v != on)
+      error->all(FLERR, "Pair style sph/tillotson/palpha: unknown {} '{}' (allowed: {}, {})", what, clip(v.c_str()),
+                 off, on);
+    return v == on ? 1 : 0;
   };
   constexpr double tiny = 1.0e-300;
   std::vector<std::string> seen_h;    // the per-atom h keywords given
@@ -348,14 +360,11 @@ void PairSPHTillotsonPalpha::settings(int narg, char **arg)
       need(1, key);
       strength_on = utils::logical(FLERR, arg[iarg + 1], false, lmp);
       iarg += 2;
+    } else if (key == "density") {
+      density_sum = two_way(key, "density", "continuity", "summation");
+      iarg += 2;
     } else if (key == "h") {
-      need(1, key);
-      const std::string v = arg[iarg + 1];
-      if (v == "fixed") h_var = 0;
-      else if (v == "variable") h_var = 1;
-      else
-        error->all(FLERR, "Pair style sph/tillotson/palpha: unknown h mode '{}' (allowed: fixed, variable)",
-                   clip(v.c_str()));
+      h_var = two_way(key, "h mode", "fixed", "variable");
       seen_h.push_back(key);
       iarg += 2;
     } else if (key == "h_min" || key == "h_max") {
@@ -382,7 +391,7 @@ void PairSPHTillotsonPalpha::settings(int narg, char **arg)
       error->all(FLERR,
                  "Unknown pair_style sph/tillotson/palpha keyword: {} (allowed: porosity, tol, "
                  "maxiter, viscosity, eps, rate_dalpha, rate_substeps, strength, artificial_stress, correction, balsara, "
-                 "h, h_min, h_max, h_init)",
+                 "density, h, h_min, h_max, h_init)",
                  clip(key.c_str()));
     }
   }
@@ -525,8 +534,8 @@ void PairSPHTillotsonPalpha::init_style()
   // the state stage and the pre-pass stage (correction: C, B; balsara: f, the gradient sums)
   comm_forward = std::max(static_cast<int>(fix->forward_fields().size()) + 3 + (damage ? 1 : 0),
                           (correction_on ? 6 : 0) + (balsara_on ? 1 : 0));
-  comm_reverse = std::max(static_cast<int>(fix->reverse_fields().size()) + (strength_active() ? 9 : 0),
-                          (correction_on ? 6 : 0) + (balsara_on ? 9 : 0));
+  comm_reverse = std::max({static_cast<int>(fix->reverse_fields().size()) + (strength_active() ? 9 : 0),
+                           (correction_on ? 6 : 0) + (balsara_on ? 9 : 0), density_sum ? 1 : 0});
   if (h_var) {
     // the per-atom h is the radius of a size neighbour list: pairs within
     // radius_i + radius_j + skin = 2 h_ij + skin (fix sph/palpha keeps
@@ -606,6 +615,7 @@ void PairSPHTillotsonPalpha::print_summary()
   if (as_eps > 0.0) out += fmt::format(", artificial_stress {:g} {}", as_eps, as_n);
   if (correction_on) out += ", correction yes";
   if (balsara_on) out += ", balsara yes";
+  if (density_sum) out += ", density summation";
   if (h_var) {
     out += fmt::format(", h variable (h_min {:g} m, h_max {:g} m, h_init ", h_min, h_max);
     out += h_eta > 0.0 ? fmt::format("eta {:g})", h_eta) : std::string("type)");
@@ -717,6 +727,12 @@ void PairSPHTillotsonPalpha::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
 
+  if (density_sum) {
+    if (h_var)
+      density_pass<true>();
+    else
+      density_pass<false>();
+  }
   eos_pass();
   comm->forward_comm(this);
   if (correction_on || balsara_on) {
@@ -726,8 +742,8 @@ void PairSPHTillotsonPalpha::compute(int eflag, int vflag)
       gradient_pass<false>();
   }
   // one kernel per feature set: a scene without strength, artificial
-  // stress, correction or Balsara switch runs the hydro loop only (no extra
-  // fields or work)
+  // stress, correction, Balsara switch or per-atom h runs the hydro loop
+  // only (no extra fields or work)
   const int feat = (info.strength ? FEAT_STRENGTH : 0) | (as_eps > 0.0 ? FEAT_ASTRESS : 0) |
       (correction_on ? FEAT_CORR : 0) | (balsara_on ? FEAT_BALSARA : 0) | (h_var ? FEAT_VARH : 0);
   dispatch<FEAT_ALL>(feat);
@@ -742,6 +758,64 @@ template <int FEAT> void PairSPHTillotsonPalpha::dispatch(int feat)
     pair_loop<FEAT>();
   else if constexpr (FEAT > 0)
     dispatch<FEAT - 1>(feat);
+}
+
+/* ----------------------------------------------------------------------
+   density summation (keyword density summation), before the EOS pass:
+   rho_i = m_i W(0, h_i) + sum_j m_j W(r_ij, h_ij) over the current
+   positions (sph_kernel.h). The ghosts' partial sums return by reverse
+   communication (newton on); the ghosts' rho reaches them with the state.
+   The per-atom h of the ghosts is sent first (it is set after the predictor).
+------------------------------------------------------------------------- */
+
+template <bool VARH> void PairSPHTillotsonPalpha::density_pass()
+{
+  if (VARH) fix->forward_h("Pair style sph/tillotson/palpha density summation");
+  const double *H = VARH ? fix->field(F::H) : nullptr;
+  const int dim = domain->dimension;
+  double **x = atom->x;
+  const double *rmass = atom->rmass, *mass = atom->mass;
+  const int *type = atom->type;
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  const int newton_pair = force->newton_pair;
+  rhosum.assign(nall, 0.0);
+  for (int i = 0; i < nlocal; ++i) {
+    const double hi = VARH ? H[i] : pairs[type[i] * nt1 + type[i]].k.h;
+    rhosum[i] = (rmass ? rmass[i] : mass[type[i]]) * palpha::cubic_spline_w(dim, 0.0, hi);
+  }
+  const int inum = list->inum;
+  const int *ilist = list->ilist, *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+  for (int ii = 0; ii < inum; ++ii) {
+    const int i = ilist[ii];
+    const int itype = type[i];
+    const double mi = rmass ? rmass[i] : mass[itype];
+    const int *jlist = firstneigh[i];
+    double sum = 0.0;
+    for (int jj = 0; jj < numneigh[i]; ++jj) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const int jtype = type[j];
+      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+      const double r2 = dx * dx + dy * dy + dz * dz;
+      double w;
+      if constexpr (VARH) {
+        const double hij = palpha::pair_smoothing_length(H[i], H[j]);
+        if (r2 >= 4.0 * hij * hij) continue;
+        w = palpha::cubic_spline_w(dim, sqrt(r2), hij);
+      } else {
+        if (r2 >= cutsq[itype][jtype]) continue;
+        w = palpha::cubic_spline_w(pairs[itype * nt1 + jtype].k.kern, sqrt(r2));
+      }
+      sum += (rmass ? rmass[j] : mass[jtype]) * w;
+      if (newton_pair || j < nlocal) rhosum[j] += mi * w;
+    }
+    rhosum[i] += sum;
+  }
+  comm_stage = STAGE_DENSITY;
+  if (newton_pair) comm->reverse_comm(this);
+  comm_stage = STAGE_STATE;
+  double *rho = fix->field(F::RHO);
+  for (int i = 0; i < nlocal; ++i) rho[i] = rhosum[i];
 }
 
 /* ----------------------------------------------------------------------
@@ -1129,6 +1203,10 @@ void PairSPHTillotsonPalpha::unpack_forward_comm(int n, int first, double *buf)
 int PairSPHTillotsonPalpha::pack_reverse_comm(int n, int first, double *buf)
 {
   int m = 0;
+  if (comm_stage == STAGE_DENSITY) {
+    for (int i = first; i < first + n; ++i) buf[m++] = rhosum[i];
+    return m;
+  }
   if (comm_stage == STAGE_GRADIENT) {
     for (int i = first; i < first + n; ++i) {
       if (correction_on) m = pack_sym3(corrB[i], buf, m);
@@ -1150,6 +1228,10 @@ int PairSPHTillotsonPalpha::pack_reverse_comm(int n, int first, double *buf)
 void PairSPHTillotsonPalpha::unpack_reverse_comm(int n, int *list, double *buf)
 {
   int m = 0;
+  if (comm_stage == STAGE_DENSITY) {
+    for (int k = 0; k < n; ++k) rhosum[list[k]] += buf[m++];
+    return;
+  }
   if (comm_stage == STAGE_GRADIENT) {
     for (int k = 0; k < n; ++k) {
       const int j = list[k];
@@ -1208,6 +1290,7 @@ void PairSPHTillotsonPalpha::write_restart_settings(FILE *fp)
   fwrite(&h_min, sizeof(double), 1, fp);
   fwrite(&h_max, sizeof(double), 1, fp);
   fwrite(&h_eta, sizeof(double), 1, fp);
+  fwrite(&density_sum, sizeof(int), 1, fp);
 }
 
 void PairSPHTillotsonPalpha::read_restart_settings(FILE *fp)
@@ -1252,6 +1335,8 @@ void PairSPHTillotsonPalpha::read_restart_settings(FILE *fp)
       utils::sfread(FLERR, &h_max, sizeof(double), 1, fp, nullptr, error);
       utils::sfread(FLERR, &h_eta, sizeof(double), 1, fp, nullptr, error);
     }
+    density_sum = 0;
+    if (head[1] >= 5) utils::sfread(FLERR, &density_sum, sizeof(int), 1, fp, nullptr, error);
   }
   MPI_Bcast(&closure_, 1, MPI_INT, 0, world);
   MPI_Bcast(&tol, 1, MPI_DOUBLE, 0, world);
@@ -1271,6 +1356,7 @@ void PairSPHTillotsonPalpha::read_restart_settings(FILE *fp)
   MPI_Bcast(&h_min, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&h_max, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&h_eta, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&density_sum, 1, MPI_INT, 0, world);
   update_info();
 }
 

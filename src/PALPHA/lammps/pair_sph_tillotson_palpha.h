@@ -70,6 +70,7 @@ class PairSPHTillotsonPalpha : public Pair {
   int h_var;            // keyword h: 0 fixed per type pair, 1 variable per atom
   double h_min, h_max;  // bounds of the per-atom h (h variable)
   double h_eta;         // keyword h_init: 0 type (h of the type), > 0 eta (h = eta (m/rho)^(1/d))
+  int density_sum;      // keyword density: 0 continuity (integrated), 1 summation (density_pass)
 
   bool have_materials;
   std::vector<palpha_glue::TypeTable> types;    // by type, 1..ntypes
@@ -85,6 +86,7 @@ class PairSPHTillotsonPalpha : public Pair {
   std::vector<double> vgrad;                    // strength: velocity-gradient sums A, 9 per owned and ghost atom
   std::vector<double> pregrad;                  // balsara: velocity-gradient sums of the pre-pass, 9 per atom
   std::vector<double> balsara;                  // balsara: factor f per owned and ghost atom
+  std::vector<double> rhosum;                   // density summation: partial sums, owned and ghost
   palpha_glue::PairInfo info;                   // what fix sph/palpha sees (extract)
 
   FixSPHPalpha *fix;
@@ -106,6 +108,7 @@ class PairSPHTillotsonPalpha : public Pair {
   template <int FEAT> void pair_loop();
   template <int FEAT> void dispatch(int feat);
   template <bool VARH> void gradient_pass();
+  template <bool VARH> void density_pass();
   void strength_pass();
   const char *closure_name() const;
   void allocate();
@@ -116,7 +119,7 @@ class PairSPHTillotsonPalpha : public Pair {
   void check_atom_style();
   void check_masses();
   void print_summary();
-  enum CommStage { STAGE_STATE = 0, STAGE_GRADIENT = 1 };
+  enum CommStage { STAGE_STATE = 0, STAGE_GRADIENT = 1, STAGE_DENSITY = 2 };
   int comm_stage;    // what pack/unpack carry: the state, or the pre-pass sums (B, C, Balsara)
   int nt1;           // ntypes + 1: the stride of the per-type-pair tables
 };

@@ -67,6 +67,7 @@ struct PairInfo {
   int h_var;                       // 1: h per atom (fix sph/palpha field H), 0: h per type pair (pairs)
   double h_min, h_max;             // bounds of the per-atom h
   double h_eta;                    // initial h: 0 the type's h, > 0 eta (m/rho)^(1/d)
+  int density_sum;                 // 1: rho is summed by the pair at every force evaluation (not integrated)
 };
 
 // The smoothing length of atom i and of the pair (i, j), for the styles
