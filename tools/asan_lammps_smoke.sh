@@ -156,4 +156,10 @@ grep -q "h variable" in.damage_hv && grep -q "atom_style sphere" in.damage_hv ||
 check "damage-hvar-2ranks" "$VENV/bin/mpiexec" -n 2 "$LMP" -in in.damage_hv -log none -nocite
 sed -e 's/dmg.restart/dmg_hv.restart/' in.damage2 > in.damage2_hv
 check "damage-hvar-restart" "$VENV/bin/mpiexec" -n 2 "$LMP" -in in.damage2_hv -log none -nocite
+# density summation (its pre-pass, reverse communication and h sent first) on 2 ranks,
+# with per-atom h and with fixed h
+check "example-sum-hvar-2ranks" "$VENV/bin/mpiexec" -n 2 "$LMP" -in "$EX" -var dx 2e-4 \
+    -var popts "density summation h variable h_max 4e-4" -var out ps -log none -nocite
+check "example-sum-2ranks" "$VENV/bin/mpiexec" -n 2 "$LMP" -in "$EX" -var dx 2e-4 \
+    -var popts "density summation" -var out pf -log none -nocite
 echo "asan smoke: all passed"
