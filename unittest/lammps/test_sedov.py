@@ -77,6 +77,9 @@ E_BLAST, RHO0, T_END = 1.0e8, 1000.0, 1.1e-4    # R(T_END) = 0.30 m in a 1 m per
 
 
 def sedov_scene(n, density="summation"):
+    # fix sph/palpha de 1e6: the energy limit of the step scales with |e| + 1e-3 A/rho0
+    # = 0.01 J/kg, made for cold solids; here the front heats a gas at e = 0 by 1e5 J/kg
+    # per crossing and would stop the run, while the signal bound already resolves it
     dx = 1.0 / n
     h0 = 1.3 * dx
     m = RHO0 * dx ** 3

@@ -761,6 +761,44 @@ template <int FEAT> void PairSPHTillotsonPalpha::dispatch(int feat)
 }
 
 /* ----------------------------------------------------------------------
+   the pairs of the half neighbour list within their support 2 h_ij (of the
+   type pair, or h_ij = (h_i + h_j)/2 with h variable), for the pre-passes:
+   f(i, j, dx, dy, dz, r, kernel of the pair) with x_ij = (dx, dy, dz);
+   coincident atoms (r = 0) are skipped when skip_coincident (a gradient)
+------------------------------------------------------------------------- */
+
+template <bool VARH, typename Fn> void PairSPHTillotsonPalpha::for_each_pair(bool skip_coincident, Fn &&f)
+{
+  const double *H = VARH ? fix->field(F::H) : nullptr;    // owned and ghost
+  const int dim = domain->dimension;
+  double **x = atom->x;
+  const int *type = atom->type;
+  const int inum = list->inum;
+  const int *ilist = list->ilist, *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+  for (int ii = 0; ii < inum; ++ii) {
+    const int i = ilist[ii];
+    const int itype = type[i];
+    const int *jlist = firstneigh[i];
+    for (int jj = 0; jj < numneigh[i]; ++jj) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+      const double r2 = dx * dx + dy * dy + dz * dz;
+      if (skip_coincident && r2 == 0.0) continue;
+      if constexpr (VARH) {
+        const double hij = palpha::pair_smoothing_length(H[i], H[j]);
+        if (r2 >= 4.0 * hij * hij) continue;
+        f(i, j, dx, dy, dz, sqrt(r2), palpha::cubic_spline(dim, hij));
+      } else {
+        const int jtype = type[j];
+        if (r2 >= cutsq[itype][jtype]) continue;
+        f(i, j, dx, dy, dz, sqrt(r2), pairs[itype * nt1 + jtype].k.kern);
+      }
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
    density summation (keyword density summation), before the EOS pass:
    rho_i = m_i W(0, h_i) + sum_j m_j W(r_ij, h_ij) over the current
    positions (sph_kernel.h). The ghosts' partial sums return by reverse
@@ -773,7 +811,6 @@ template <bool VARH> void PairSPHTillotsonPalpha::density_pass()
   if (VARH) fix->forward_h("Pair style sph/tillotson/palpha density summation");
   const double *H = VARH ? fix->field(F::H) : nullptr;
   const int dim = domain->dimension;
-  double **x = atom->x;
   const double *rmass = atom->rmass, *mass = atom->mass;
   const int *type = atom->type;
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
@@ -783,34 +820,11 @@ template <bool VARH> void PairSPHTillotsonPalpha::density_pass()
     const double hi = VARH ? H[i] : pairs[type[i] * nt1 + type[i]].k.h;
     rhosum[i] = (rmass ? rmass[i] : mass[type[i]]) * palpha::cubic_spline_w(dim, 0.0, hi);
   }
-  const int inum = list->inum;
-  const int *ilist = list->ilist, *numneigh = list->numneigh;
-  int **firstneigh = list->firstneigh;
-  for (int ii = 0; ii < inum; ++ii) {
-    const int i = ilist[ii];
-    const int itype = type[i];
-    const double mi = rmass ? rmass[i] : mass[itype];
-    const int *jlist = firstneigh[i];
-    double sum = 0.0;
-    for (int jj = 0; jj < numneigh[i]; ++jj) {
-      const int j = jlist[jj] & NEIGHMASK;
-      const int jtype = type[j];
-      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
-      const double r2 = dx * dx + dy * dy + dz * dz;
-      double w;
-      if constexpr (VARH) {
-        const double hij = palpha::pair_smoothing_length(H[i], H[j]);
-        if (r2 >= 4.0 * hij * hij) continue;
-        w = palpha::cubic_spline_w(dim, sqrt(r2), hij);
-      } else {
-        if (r2 >= cutsq[itype][jtype]) continue;
-        w = palpha::cubic_spline_w(pairs[itype * nt1 + jtype].k.kern, sqrt(r2));
-      }
-      sum += (rmass ? rmass[j] : mass[jtype]) * w;
-      if (newton_pair || j < nlocal) rhosum[j] += mi * w;
-    }
-    rhosum[i] += sum;
-  }
+  for_each_pair<VARH>(false, [&](int i, int j, double, double, double, double r, const palpha::CubicSpline &k) {
+    const double w = palpha::cubic_spline_w(k, r);
+    rhosum[i] += (rmass ? rmass[j] : mass[type[j]]) * w;
+    if (newton_pair || j < nlocal) rhosum[j] += (rmass ? rmass[i] : mass[type[i]]) * w;
+  });
   comm_stage = STAGE_DENSITY;
   if (newton_pair) comm->reverse_comm(this);
   comm_stage = STAGE_STATE;
@@ -832,7 +846,7 @@ template <bool VARH> void PairSPHTillotsonPalpha::gradient_pass()
 {
   const double *H = VARH ? fix->field(F::H) : nullptr;
   const int dim = domain->dimension;
-  double **x = atom->x, **v = atom->v;
+  double **v = atom->v;
   const double *rmass = atom->rmass, *mass = atom->mass;
   const int *type = atom->type;
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
@@ -846,46 +860,24 @@ template <bool VARH> void PairSPHTillotsonPalpha::gradient_pass()
     pregrad.assign(9 * static_cast<size_t>(nall), 0.0);
     balsara.resize(nall);
   }
-  const int inum = list->inum;
-  const int *ilist = list->ilist, *numneigh = list->numneigh;
-  int **firstneigh = list->firstneigh;
-  for (int ii = 0; ii < inum; ++ii) {
-    const int i = ilist[ii];
-    const int itype = type[i];
-    const double mi = rmass ? rmass[i] : mass[itype];
-    const int *jlist = firstneigh[i];
-    for (int jj = 0; jj < numneigh[i]; ++jj) {
-      const int j = jlist[jj] & NEIGHMASK;
-      const int jtype = type[j];
-      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
-      const double r2 = dx * dx + dy * dy + dz * dz;
-      double gw;
-      if constexpr (VARH) {
-        const double hij = palpha::pair_smoothing_length(H[i], H[j]);
-        if (r2 >= 4.0 * hij * hij || r2 == 0.0) continue;
-        const double r = sqrt(r2);
-        gw = palpha::cubic_spline_dwdr(palpha::cubic_spline(dim, hij), r) / r;
-      } else {
-        if (r2 >= cutsq[itype][jtype] || r2 == 0.0) continue;
-        const double r = sqrt(r2);
-        gw = palpha::cubic_spline_dwdr(pairs[itype * nt1 + jtype].k.kern, r) / r;
-      }
-      const double mj = rmass ? rmass[j] : mass[jtype];
-      const bool scatter_j = newton_pair || j < nlocal;
-      if (corr) {
-        palpha::correction_moment_add(corrB[i], mj, gw, dx, dy, dz);
-        if (scatter_j) palpha::correction_moment_add(corrB[j], mi, gw, dx, dy, dz);
-      }
-      if (bal) {
-        // (v_j - v_i) (x) grad_i W for i; for j both factors change sign
-        const double dvx = v[j][0] - v[i][0], dvy = v[j][1] - v[i][1], dvz = v[j][2] - v[i][2];
-        const double gx = gw * dx, gy = gw * dy, gz = gw * dz;
-        palpha::velocity_gradient_add(&pregrad[9 * static_cast<size_t>(i)], mj, dvx, dvy, dvz, gx, gy, gz);
-        if (scatter_j)
-          palpha::velocity_gradient_add(&pregrad[9 * static_cast<size_t>(j)], mi, dvx, dvy, dvz, gx, gy, gz);
-      }
+  for_each_pair<VARH>(true, [&](int i, int j, double dx, double dy, double dz, double r,
+                                const palpha::CubicSpline &k) {
+    const double mi = rmass ? rmass[i] : mass[type[i]], mj = rmass ? rmass[j] : mass[type[j]];
+    const double gw = palpha::cubic_spline_dwdr(k, r) / r;
+    const bool scatter_j = newton_pair || j < nlocal;
+    if (corr) {
+      palpha::correction_moment_add(corrB[i], mj, gw, dx, dy, dz);
+      if (scatter_j) palpha::correction_moment_add(corrB[j], mi, gw, dx, dy, dz);
     }
-  }
+    if (bal) {
+      // (v_j - v_i) (x) grad_i W for i; for j both factors change sign
+      const double dvx = v[j][0] - v[i][0], dvy = v[j][1] - v[i][1], dvz = v[j][2] - v[i][2];
+      const double gx = gw * dx, gy = gw * dy, gz = gw * dz;
+      palpha::velocity_gradient_add(&pregrad[9 * static_cast<size_t>(i)], mj, dvx, dvy, dvz, gx, gy, gz);
+      if (scatter_j)
+        palpha::velocity_gradient_add(&pregrad[9 * static_cast<size_t>(j)], mi, dvx, dvy, dvz, gx, gy, gz);
+    }
+  });
   comm_stage = STAGE_GRADIENT;
   if (newton_pair) comm->reverse_comm(this);
   const double *rho = fix->field(F::RHO), *c = fix->field(F::SOUND);

@@ -109,6 +109,7 @@ class PairSPHTillotsonPalpha : public Pair {
   template <int FEAT> void dispatch(int feat);
   template <bool VARH> void gradient_pass();
   template <bool VARH> void density_pass();
+  template <bool VARH, typename Fn> void for_each_pair(bool skip_coincident, Fn &&f);
   void strength_pass();
   const char *closure_name() const;
   void allocate();
