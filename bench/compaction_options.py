@@ -48,6 +48,8 @@ SETTINGS = [    # label, popts, hfac
     ("h = 1.6 dx", "", 1.6),
     # per-atom h, capped at 1.2 h0 (h only shrinks in this scene; the cap sets the ghost shell)
     ("h variable", "h variable h_max {hmax!r}", 1.3),
+    # the remedy of the ringing (pair page, "Compaction fronts")
+    ("split stiffness + compacted_viscosity 8", "split stiffness compacted_viscosity 8", 1.3),
 ]
 DXS = (2.0e-4, 1.0e-4, 5.0e-5)
 ALPHA0 = 1.275
@@ -55,17 +57,7 @@ ALPHA0 = 1.275
 
 def ringing(res, hfac, dx):
     """(peak P behind the front / plateau - 1, front width in h) of the last profile."""
-    pr = res.final_profile
-    x, P, a = pr["x"], pr["P"], pr["alpha"]
-
-    def cross(level):
-        k = int(np.argmax(a > level))
-        return x[k - 1] + (level - a[k - 1]) / (a[k] - a[k - 1]) * (x[k] - x[k - 1])
-    x10, x90 = cross(1 + 0.9 * (ALPHA0 - 1)), cross(1 + 0.1 * (ALPHA0 - 1))
-    # the half of the compacted region next to the front: the ringing, without the start-up
-    # transient and the viscous heating at the piston face (which stronger viscosities raise)
-    behind = (x > res.piston_face + 0.5 * (x90 - res.piston_face)) & (x < x90)
-    return float(P[behind].max() / res.reference.shock.P - 1.0), float((x10 - x90) / (hfac * dx))
+    return cp.front_peak_and_width(res, hfac, dx, ALPHA0)
 
 
 def main():

@@ -162,4 +162,10 @@ check "example-sum-hvar-2ranks" "$VENV/bin/mpiexec" -n 2 "$LMP" -in "$EX" -var d
     -var popts "density summation h variable h_max 4e-4" -var out ps -log none -nocite
 check "example-sum-2ranks" "$VENV/bin/mpiexec" -n 2 "$LMP" -in "$EX" -var dx 2e-4 \
     -var popts "density summation" -var out pf -log none -nocite
+# compaction fronts: the loading modulus and the compacted flag sent to ghosts, the split
+# pair terms, with the correction (its branch takes the weights too) and with per-atom h
+check "example-front-2ranks" "$VENV/bin/mpiexec" -n 2 "$LMP" -in "$EX" -var dx 2e-4 \
+    -var popts "split stiffness compacted_viscosity 8 correction yes" -var out pk -log none -nocite
+check "example-front-hvar-2ranks" "$VENV/bin/mpiexec" -n 2 "$LMP" -in "$EX" -var dx 2e-4 \
+    -var popts "split stiffness compacted_viscosity 8 h variable h_max 4e-4" -var out pkh -log none -nocite
 echo "asan smoke: all passed"

@@ -18,7 +18,7 @@ set(PALPHA_REFERENCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/reference)
 set(PALPHA_POTENTIALS_DIR ${PROJECT_SOURCE_DIR}/potentials)
 
 foreach(t test_tillotson test_palpha test_alpha_solver test_stiff_extreme test_material_io test_sph_kernel
-          test_strength test_artificial_stress test_kernel_correction test_damage)
+          test_strength test_artificial_stress test_kernel_correction test_damage test_stiffness_split)
   add_executable(${t} physics/${t}.cpp)
   target_link_libraries(${t} PRIVATE palpha_physics palpha_warnings GTest::gtest GTest::gtest_main)
   if(t MATCHES "test_strength|test_artificial_stress|test_kernel_correction")

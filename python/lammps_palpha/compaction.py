@@ -173,6 +173,15 @@ def lmp_command(nprocs: int = 1) -> list[str]:
     return [lmp]
 
 
+def _lmp_env() -> dict:
+    env = dict(os.environ)
+    if os.environ.get("PALPHA_LMP") and os.environ.get("PALPHA_PLUGIN_DIR"):
+        # tier 2: its own plugin build only (the tier-1 one would be refused)
+        env["LAMMPS_PLUGIN_PATH"] = os.environ["PALPHA_PLUGIN_DIR"]
+    env.setdefault("LAMMPS_POTENTIALS", lp.potentials_dir())
+    return env
+
+
 def run(workdir: str, dx: float = 1.0e-4, closure: str = "newton", nprocs: int = 1,
         extra_vars: dict | None = None, timeout: float = 1800,
         lmp_args: tuple = ()) -> tuple[CompactionResult, float, str]:
@@ -185,11 +194,7 @@ def run(workdir: str, dx: float = 1.0e-4, closure: str = "newton", nprocs: int =
                                  "-log", "log.lammps", "-nocite", *lmp_args]
     for k, v in (extra_vars or {}).items():
         cmd += ["-var", k, str(v)]
-    env = dict(os.environ)
-    if os.environ.get("PALPHA_LMP") and os.environ.get("PALPHA_PLUGIN_DIR"):
-        # tier 2: its own plugin build only (the tier-1 one would be refused)
-        env["LAMMPS_PLUGIN_PATH"] = os.environ["PALPHA_PLUGIN_DIR"]
-    env.setdefault("LAMMPS_POTENTIALS", lp.potentials_dir())
+    env = _lmp_env()
     t0 = time.perf_counter()
     p = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=timeout, env=env)
     wall = time.perf_counter() - t0
@@ -207,3 +212,104 @@ def failed_solves(log: str) -> int:
     if not m:
         raise ValueError("no solver summary line in the log")
     return int(float(m[-1][1]))
+
+
+def front_peak_and_width(res: CompactionResult, hfac: float, dx: float, alpha0: float = 1.275):
+    """(peak P behind the front / plateau - 1, front width in h) of the last profile.
+
+    The peak is the largest layer-averaged pressure in the half of the compacted region next
+    to the front (the half next to the piston holds the start-up transient and the viscous
+    heating of the piston face); the width is the distance between the 90 % and 10 % points of
+    the alpha jump (alpha0 -> 1), in units of h = hfac dx."""
+    pr = res.final_profile
+    x, P, a = pr["x"], pr["P"], pr["alpha"]
+
+    def cross(level):
+        k = int(np.argmax(a > level))
+        return x[k - 1] + (level - a[k - 1]) / (a[k] - a[k - 1]) * (x[k] - x[k - 1])
+    x10, x90 = cross(1 + 0.9 * (alpha0 - 1)), cross(1 + 0.1 * (alpha0 - 1))
+    behind = (x > res.piston_face + 0.5 * (x90 - res.piston_face)) & (x < x90)
+    return float(P[behind].max() / res.reference.shock.P - 1.0), float((x10 - x90) / (hfac * dx))
+
+
+# ---------------------------------------------------------------------------
+# The ringing behind the front, per particle layer and over time
+# ---------------------------------------------------------------------------
+
+def ringing_input(every: int, t_start: float = 1.5e-6, t_end: float = 3.5e-6) -> str:
+    """The example's set-up (not its snapshot loop), run to t_start, then a dump of every
+    atom every `every` steps up to t_end."""
+    text = open(example_script()).read()
+    text = text[: text.index("variable    snap index")]
+    return text + f"""
+fix       stop all halt 1 v_t >= {t_start!r} error continue
+run       1000000
+unfix     stop
+dump      d all custom {every} history.dump id type x vx c_state[1] c_state[2]
+dump_modify d sort id format float %.10g
+fix       stop all halt 1 v_t >= {t_end!r} error continue
+run       1000000
+"""
+
+
+def read_frames(path: str) -> list[dict]:
+    """Every frame of a LAMMPS text dump (columns by name)."""
+    frames = []
+    with open(path) as f:
+        for line in f:
+            if line.startswith("ITEM: NUMBER OF ATOMS"):
+                n = int(next(f))
+            elif line.startswith("ITEM: ATOMS"):
+                cols = line.split()[2:]
+                a = np.loadtxt([next(f) for _ in range(n)], ndmin=2)
+                frames.append({c: a[:, k] for k, c in enumerate(cols)})
+    return frames
+
+
+def ringing_envelope(frames: list[dict], plateau: float, us: float, dx: float, dt_dump: float,
+                     window: int = 40) -> np.ndarray:
+    """Per lattice plane of the target that crushes (alpha < 1.0001) in the dumps with `window`
+    dumps left: (x0, largest P/plateau - 1, smallest, Lagrangian wavelength of the oscillation
+    in original layers: shock speed us times its period from the zero crossings of
+    P - plateau). A steady tail gives the same envelope for every layer."""
+    x0 = frames[0]["x"]
+    target = frames[0]["type"] == 1
+    P = np.array([f["c_state[1]"] for f in frames])
+    al = np.array([f["c_state[2]"] for f in frames])
+    keys = np.round(x0 / dx * 2.0)    # half-dx bins: one per lattice plane
+    rows = []
+    for key in np.unique(keys[target]):
+        sel = (keys == key) & target
+        a, p = al[:, sel].mean(1), P[:, sel].mean(1)
+        if a[0] < 1.01 or not (a < 1.0001).any():
+            continue    # crushed before the window, or not yet
+        k = int(np.argmax(a < 1.0001))
+        if k + window >= len(frames):
+            continue
+        seg = p[k:k + window] / plateau - 1.0
+        s = np.sign(seg)
+        crossings = np.nonzero(s[1:] != s[:-1])[0]
+        period = 2.0 * np.mean(np.diff(crossings)) * dt_dump if len(crossings) > 2 else float("nan")
+        rows.append((key * dx / 2.0, seg.max(), seg.min(), us * period / dx))
+    return np.array(rows)
+
+
+def run_ringing(workdir: str, dx: float = 1.0e-4, popts: str = "", every: int = 10, nprocs: int = 1,
+                timeout: float = 1800) -> tuple[np.ndarray, float, str]:
+    """Run the history of the example in `workdir` (piston at PISTON_SPEED); returns
+    (ringing_envelope rows, dump interval in s, log text)."""
+    os.makedirs(workdir, exist_ok=True)
+    with open(os.path.join(workdir, "in.history"), "w") as f:
+        f.write(ringing_input(every))
+    cmd = lmp_command(nprocs) + ["-in", "in.history", "-var", "dx", repr(dx), "-var", "popts", popts,
+                                 "-log", "log.lammps", "-nocite", "-screen", "none"]
+    p = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=timeout, env=_lmp_env())
+    log = open(os.path.join(workdir, "log.lammps")).read() if os.path.exists(os.path.join(workdir, "log.lammps")) else ""
+    if p.returncode != 0:
+        raise RuntimeError(f"LAMMPS failed ({' '.join(cmd)}):\n{(p.stdout + p.stderr + log)[-3000:]}")
+    # the time step of the dumped run: the thermo column dt (the example's thermo_style)
+    dts = [float(m) for m in re.findall(r"^\s+\d+\s+\S+\s+(\S+)\s", log, re.M) if re.match(r"[\d.]+e", m)]
+    frames = read_frames(os.path.join(workdir, "history.dump"))
+    ref = lp.hugoniot(lp.load_material("porous.palpha", "porous_aluminium"), PISTON_SPEED).shock
+    dt_dump = every * float(np.median(dts))
+    return ringing_envelope(frames, ref.P, ref.U, dx, dt_dump), dt_dump, log

@@ -85,6 +85,20 @@ def read_dump(path):
     return compaction.read_dump(path)
 
 
+def run_by_site(lammps, text, workdir, nprocs, fields, steps=300, dx=2.0e-4):
+    """Run `text`, `steps` steps and a dump of `fields`; returns the final fields in the order of
+    the atoms' initial lattice sites (spacing dx), which does not depend on the number of ranks."""
+    dump = "write_dump all custom end.dump id " + " ".join(fields) + " modify sort id time yes format float %.17g\n"
+    text += ("write_dump all custom start.dump id x y z modify sort id format float %.17g\n"
+             + f"run {steps}\n" + dump)
+    rc, log = lammps.run(text, str(workdir), nprocs=nprocs)
+    assert rc == 0, log[-2000:]
+    s, e = read_dump(os.path.join(str(workdir), "start.dump")), read_dump(os.path.join(str(workdir), "end.dump"))
+    site = np.round(np.stack([s["x"], s["y"], s["z"]], axis=1) / dx, 3)
+    order = np.lexsort(site.T[::-1])
+    return {f: e[f][order] for f in fields}
+
+
 def restart_pair(lammps, base, n, workdir, dump, extra_fixes="", files=()):
     """Run `base` for 2n steps, and for n steps + write_restart, then
     read_restart + n steps; returns the two final dumps (the second read

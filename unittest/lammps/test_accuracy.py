@@ -15,7 +15,7 @@ import shutil
 import numpy as np
 import pytest
 
-from conftest import block_scene, last_thermo, read_dump, restart_pair
+from conftest import block_scene, last_thermo, read_dump, restart_pair, run_by_site
 from test_strength import material as strength_material
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
@@ -201,15 +201,7 @@ def test_ranks_agree_with_both_options(lammps, tmp_path, newton):
         d = tmp_path / f"np{n}"
         d.mkdir()
         al_material(d / "al.palpha")
-        text = (f"newton {newton}\n" + colliding(BOTH)
-                + "write_dump all custom start.dump id x y z modify sort id format float %.17g\n"
-                + "run 300\n" + DUMP.format(name="end.dump"))
-        rc, log = lammps.run(text, str(d), nprocs=n)
-        assert rc == 0, log[-2000:]
-        s, e = read_dump(str(d / "start.dump")), read_dump(str(d / "end.dump"))
-        site = np.round(np.stack([s["x"], s["y"], s["z"]], axis=1) / 2.0e-4, 3)
-        order = np.lexsort(site.T[::-1])
-        res[n] = {f: e[f][order] for f in FIELDS}
+        res[n] = run_by_site(lammps, f"newton {newton}\n" + colliding(BOTH), d, n, FIELDS)
     for f in FIELDS:
         a, b = res[1][f], res[2][f]
         ref = res[1]["d_palpha_sxx"] if f == "d_palpha_sxy" else a

@@ -15,6 +15,7 @@
 #include "physics/sph_kernel.h"
 #include "physics/sph_pair_kernel.h"
 #include "physics/sph_step_kernel.h"
+#include "physics/stiffness_split_kernel.h"
 #include "physics/strength_kernel.h"
 
 int palpha_all_headers_compiled() { return palpha::CRUSH_STEEP; }

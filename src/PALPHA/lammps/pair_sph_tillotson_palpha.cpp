@@ -108,8 +108,8 @@ int unpack_sym3(palpha::Sym3 &a, const double *buf, int m)
 // record (the first plugin wrote the closure there, 0..3, and the raw bytes
 // of its parameter structs: such files are refused).
 constexpr int RESTART_MAGIC = -7420;
-// 5: density; 4: h variable; 3: artificial_stress, correction, balsara (2-4 are read with the newer ones off)
-constexpr int RESTART_VERSION = 5;
+// 6: split, compacted_viscosity; 5: density; 4: h variable; 3: artificial_stress, correction, balsara (2-4 are read with the newer ones off)
+constexpr int RESTART_VERSION = 6;
 }    // namespace
 
 /* ---------------------------------------------------------------------- */
@@ -251,6 +251,8 @@ void PairSPHTillotsonPalpha::set_defaults()
   h_max = 0.0;
   h_eta = 0.0;
   density_sum = 0;
+  split_on = 0;
+  cvisc = 1.0;
 }
 
 void PairSPHTillotsonPalpha::settings(int narg, char **arg)
@@ -363,6 +365,13 @@ void PairSPHTillotsonPalpha::settings(int narg, char **arg)
     } else if (key == "density") {
       density_sum = two_way(key, "density", "continuity", "summation");
       iarg += 2;
+    } else if (key == "split") {
+      split_on = two_way(key, "split", "symmetric", "stiffness");
+      iarg += 2;
+    } else if (key == "compacted_viscosity") {
+      need(1, key);
+      cvisc = number(key, 1, 1.0, 1000.0, "in [1, 1000] (a factor on both viscosity coefficients)");
+      iarg += 2;
     } else if (key == "h") {
       h_var = two_way(key, "h mode", "fixed", "variable");
       seen_h.push_back(key);
@@ -391,10 +400,17 @@ void PairSPHTillotsonPalpha::settings(int narg, char **arg)
       error->all(FLERR,
                  "Unknown pair_style sph/tillotson/palpha keyword: {} (allowed: porosity, tol, "
                  "maxiter, viscosity, eps, rate_dalpha, rate_substeps, strength, artificial_stress, correction, balsara, "
-                 "density, h, h_min, h_max, h_init)",
+                 "density, split, compacted_viscosity, h, h_min, h_max, h_init)",
                  clip(key.c_str()));
     }
   }
+  // the split weights the pair's density rates; a summed density has none
+  if (split_on && density_sum)
+    error->all(FLERR, "Pair style sph/tillotson/palpha: split stiffness needs density continuity (it weights "
+                      "the pair's density rates, which density summation does not integrate)");
+  if (cvisc != 1.0 && closure_ == NONE)
+    error->all(FLERR, "Pair style sph/tillotson/palpha: compacted_viscosity needs a porosity closure (newton, "
+                      "bisection or rate; with porosity none no particle is compacted)");
   // per-atom h: a cap is needed (it sets the ghost cutoff and the bins), and
   // its keywords mean nothing with h fixed
   if (!h_var) {
@@ -532,7 +548,8 @@ void PairSPHTillotsonPalpha::init_style()
   damage = dfixes.empty() ? nullptr : dynamic_cast<FixSPHDamage *>(dfixes.front());
   // ghost fields of the fix, plus the velocity (and the damage)
   // the state stage and the pre-pass stage (correction: C, B; balsara: f, the gradient sums)
-  comm_forward = std::max(static_cast<int>(fix->forward_fields().size()) + 3 + (damage ? 1 : 0),
+  comm_forward = std::max(static_cast<int>(fix->forward_fields().size()) + 3 + (damage ? 1 : 0) +
+                              (split_on ? 1 : 0) + (front_flag() ? 1 : 0),
                           (correction_on ? 6 : 0) + (balsara_on ? 1 : 0));
   comm_reverse = std::max({static_cast<int>(fix->reverse_fields().size()) + (strength_active() ? 9 : 0),
                            (correction_on ? 6 : 0) + (balsara_on ? 9 : 0), density_sum ? 1 : 0});
@@ -616,6 +633,8 @@ void PairSPHTillotsonPalpha::print_summary()
   if (correction_on) out += ", correction yes";
   if (balsara_on) out += ", balsara yes";
   if (density_sum) out += ", density summation";
+  if (split_on) out += ", split stiffness";
+  if (cvisc != 1.0) out += fmt::format(", compacted_viscosity {:g}", cvisc);
   if (h_var) {
     out += fmt::format(", h variable (h_min {:g} m, h_max {:g} m, h_init ", h_min, h_max);
     out += h_eta > 0.0 ? fmt::format("eta {:g})", h_eta) : std::string("type)");
@@ -682,6 +701,8 @@ void PairSPHTillotsonPalpha::eos_pass()
   const bool strength = info.strength != 0;
   const double *dmg = damage ? damage->acting() : nullptr;
   const double *H = h_var ? fix->field(F::H) : nullptr;
+  // compaction-front options: per atom, owned here, ghosts by the forward comm that follows
+  reserve_front();
 
   for (int i = 0; i < nlocal; ++i) {
     const int t = type[i];
@@ -708,6 +729,8 @@ void PairSPHTillotsonPalpha::eos_pass()
       flags[i] = porous ? r.bisection + 2 * (1 - r.converged) : 0.0;
     }
     P[i] = dmg ? palpha::damaged_pressure(r.P, dmg[i]) : r.P;
+    if (split_on) kload[i] = palpha::loading_modulus(tt.mat, r.alpha, rho[i], e[i], r.P, r.c);
+    if (front_flag()) compact[i] = palpha::is_compacted(porous, r.alpha, tt.mat.por.alpha0) ? 1.0 : 0.0;
     // with strength the signal speed is the longitudinal one (time step, viscosity)
     c[i] = (strength && tt.mat.str.mu > 0.0)
         ? palpha::longitudinal_speed(r.c, palpha::porous_shear_modulus(tt.mat.str, r.alpha), rho[i])
@@ -717,6 +740,14 @@ void PairSPHTillotsonPalpha::eos_pass()
   }
   signal_max = rate_max;
   fix->record_evaluation(st);
+}
+
+// the per-atom arrays of split stiffness and compacted_viscosity, for owned and ghost atoms
+void PairSPHTillotsonPalpha::reserve_front()
+{
+  const size_t nmax = static_cast<size_t>(atom->nmax);
+  if (split_on && kload.size() < nmax) kload.resize(nmax, 0.0);
+  if (front_flag() && compact.size() < nmax) compact.resize(nmax, 0.0);
 }
 
 /* ----------------------------------------------------------------------
@@ -745,7 +776,8 @@ void PairSPHTillotsonPalpha::compute(int eflag, int vflag)
   // stress, correction, Balsara switch or per-atom h runs the hydro loop
   // only (no extra fields or work)
   const int feat = (info.strength ? FEAT_STRENGTH : 0) | (as_eps > 0.0 ? FEAT_ASTRESS : 0) |
-      (correction_on ? FEAT_CORR : 0) | (balsara_on ? FEAT_BALSARA : 0) | (h_var ? FEAT_VARH : 0);
+      (correction_on ? FEAT_CORR : 0) | (balsara_on ? FEAT_BALSARA : 0) | (h_var ? FEAT_VARH : 0) |
+      ((split_on || cvisc != 1.0) ? FEAT_FRONT : 0);
   dispatch<FEAT_ALL>(feat);
   if (force->newton_pair) comm->reverse_comm(this);
   if (info.strength) strength_pass();
@@ -908,7 +940,7 @@ template <int FEAT> void PairSPHTillotsonPalpha::pair_loop()
 {
   constexpr bool STRENGTH = (FEAT & FEAT_STRENGTH) != 0, ASTRESS = (FEAT & FEAT_ASTRESS) != 0;
   constexpr bool CORR = (FEAT & FEAT_CORR) != 0, BALSARA = (FEAT & FEAT_BALSARA) != 0;
-  constexpr bool VARH = (FEAT & FEAT_VARH) != 0;
+  constexpr bool VARH = (FEAT & FEAT_VARH) != 0, FRONT = (FEAT & FEAT_FRONT) != 0;
   const double *H = VARH ? fix->field(F::H) : nullptr;    // owned and ghost (forward comm)
   const int dim = domain->dimension;
   double **x = atom->x, **v = atom->v, **f = atom->f;
@@ -994,20 +1026,32 @@ template <int FEAT> void PairSPHTillotsonPalpha::pair_loop()
       const double vdotx = dvx * dx + dvy * dy + dvz * dz;
       const palpha::SphParticle pj = {rmass ? rmass[j] : mass[jtype], rho[j], c[j], prho2[j]};
       // the Balsara factor of the pair scales both viscosity coefficients
-      const double fb = BALSARA ? 0.5 * (balsara[i] + balsara[j]) : 1.0;
-      const palpha::SphPairTerms t =
-          palpha::sph_pair_hydro(kij, r2, vdotx, pi, pj, fb * av_alpha, fb * av_beta);
+      double fb = BALSARA ? 0.5 * (balsara[i] + balsara[j]) : 1.0;
+      // compaction fronts: the stiffness split of the pair's pressure terms and
+      // density rates, and the viscosity factor of pairs of compacted particles
+      palpha::SplitWeights w = {1.0, 1.0};
+      if constexpr (FRONT) {
+        const palpha::FrontPair fp = palpha::front_pair(split_on, cvisc, compact[i] > 0.0, compact[j] > 0.0,
+                                                        split_on ? kload[i] : 0.0, split_on ? kload[j] : 0.0);
+        w = fp.w;
+        fb *= fp.visc;
+      }
+      const palpha::SphParticle piw = FRONT ? palpha::split_particle(pi, w.wi) : pi;
+      const palpha::SphParticle pjw = FRONT ? palpha::split_particle(pj, w.wj) : pj;
+      palpha::SphPairTerms t = palpha::sph_pair_hydro(kij, r2, vdotx, piw, pjw, fb * av_alpha, fb * av_beta);
+      if constexpr (FRONT) palpha::split_density_rates(t.drho_i, t.drho_j, w);
       const bool scatter_j = newton_pair || j < nlocal;
       double fx, fy, fz, drho_i, drho_j, de_i, de_j;
       if constexpr (CORR) {
         const palpha::SphPairCorrected pc = palpha::sph_pair_corrected(
-            t.gw, t.Pi, dx, dy, dz, dvx, dvy, dvz, pi.m, pj.m, pi.prho2, pj.prho2, STRENGTH ? srho2[i] : zero,
+            t.gw, t.Pi, dx, dy, dz, dvx, dvy, dvz, pi.m, pj.m, piw.prho2, pjw.prho2, STRENGTH ? srho2[i] : zero,
             STRENGTH ? srho2[j] : zero, corrC[i], corrC[j]);
         fx = pc.fx;
         fy = pc.fy;
         fz = pc.fz;
         drho_i = pc.drho_i;
         drho_j = pc.drho_j;
+        if constexpr (FRONT) palpha::split_density_rates(drho_i, drho_j, w);
         de_i = pc.de_i;
         de_j = pc.de_j;
         if constexpr (STRENGTH) {
@@ -1158,6 +1202,7 @@ int PairSPHTillotsonPalpha::pack_forward_comm(int n, int *list, double *buf, int
     dv[2] = pbc[2] * hr[2];
   }
   const int *mask = atom->mask;
+  reserve_front();    // (a forward comm before the first EOS pass sends zeros)
   for (int k = 0; k < n; ++k) {
     const int j = list[k];
     for (int fld : fw) buf[m++] = fix->field(fld)[j];
@@ -1166,6 +1211,8 @@ int PairSPHTillotsonPalpha::pack_forward_comm(int n, int *list, double *buf, int
     buf[m++] = v[j][1] + f * dv[1];
     buf[m++] = v[j][2] + f * dv[2];
     if (dmg) buf[m++] = dmg[j];
+    if (split_on) buf[m++] = kload[j];
+    if (front_flag()) buf[m++] = compact[j];
   }
   return m;
 }
@@ -1183,12 +1230,15 @@ void PairSPHTillotsonPalpha::unpack_forward_comm(int n, int first, double *buf)
   const std::vector<int> &fw = fix->forward_fields();
   double **v = atom->v;
   double *dmg = damage ? damage->acting() : nullptr;
+  reserve_front();
   for (int i = first; i < first + n; ++i) {
     for (int fld : fw) fix->field(fld)[i] = buf[m++];
     v[i][0] = buf[m++];
     v[i][1] = buf[m++];
     v[i][2] = buf[m++];
     if (dmg) dmg[i] = buf[m++];
+    if (split_on) kload[i] = buf[m++];
+    if (front_flag()) compact[i] = buf[m++];
   }
 }
 
@@ -1283,6 +1333,8 @@ void PairSPHTillotsonPalpha::write_restart_settings(FILE *fp)
   fwrite(&h_max, sizeof(double), 1, fp);
   fwrite(&h_eta, sizeof(double), 1, fp);
   fwrite(&density_sum, sizeof(int), 1, fp);
+  fwrite(&split_on, sizeof(int), 1, fp);
+  fwrite(&cvisc, sizeof(double), 1, fp);
 }
 
 void PairSPHTillotsonPalpha::read_restart_settings(FILE *fp)
@@ -1329,6 +1381,12 @@ void PairSPHTillotsonPalpha::read_restart_settings(FILE *fp)
     }
     density_sum = 0;
     if (head[1] >= 5) utils::sfread(FLERR, &density_sum, sizeof(int), 1, fp, nullptr, error);
+    split_on = 0;
+    cvisc = 1.0;
+    if (head[1] >= 6) {
+      utils::sfread(FLERR, &split_on, sizeof(int), 1, fp, nullptr, error);
+      utils::sfread(FLERR, &cvisc, sizeof(double), 1, fp, nullptr, error);
+    }
   }
   MPI_Bcast(&closure_, 1, MPI_INT, 0, world);
   MPI_Bcast(&tol, 1, MPI_DOUBLE, 0, world);
@@ -1349,6 +1407,8 @@ void PairSPHTillotsonPalpha::read_restart_settings(FILE *fp)
   MPI_Bcast(&h_max, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&h_eta, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&density_sum, 1, MPI_INT, 0, world);
+  MPI_Bcast(&split_on, 1, MPI_INT, 0, world);
+  MPI_Bcast(&cvisc, 1, MPI_DOUBLE, 0, world);
   update_info();
 }
 

@@ -71,6 +71,8 @@ class PairSPHTillotsonPalpha : public Pair {
   double h_min, h_max;  // bounds of the per-atom h (h variable)
   double h_eta;         // keyword h_init: 0 type (h of the type), > 0 eta (h = eta (m/rho)^(1/d))
   int density_sum;      // keyword density: 0 continuity (integrated), 1 summation (density_pass)
+  int split_on;         // keyword split: 0 symmetric, 1 stiffness (stiffness_split_kernel.h)
+  double cvisc;         // keyword compacted_viscosity: factor on both coefficients, pairs of compacted particles
 
   bool have_materials;
   std::vector<palpha_glue::TypeTable> types;    // by type, 1..ntypes
@@ -87,6 +89,8 @@ class PairSPHTillotsonPalpha : public Pair {
   std::vector<double> pregrad;                  // balsara: velocity-gradient sums of the pre-pass, 9 per atom
   std::vector<double> balsara;                  // balsara: factor f per owned and ghost atom
   std::vector<double> rhosum;                   // density summation: partial sums, owned and ghost
+  std::vector<double> kload;                    // split stiffness: loading modulus K per owned and ghost atom
+  std::vector<double> compact;                  // compacted_viscosity: 1 for a compacted porous atom, else 0
   palpha_glue::PairInfo info;                   // what fix sph/palpha sees (extract)
 
   FixSPHPalpha *fix;
@@ -103,7 +107,8 @@ class PairSPHTillotsonPalpha : public Pair {
     FEAT_CORR = 4,
     FEAT_BALSARA = 8,
     FEAT_VARH = 16,
-    FEAT_ALL = 31
+    FEAT_FRONT = 32,    // split stiffness and/or compacted_viscosity
+    FEAT_ALL = 63
   };
   template <int FEAT> void pair_loop();
   template <int FEAT> void dispatch(int feat);
@@ -117,6 +122,9 @@ class PairSPHTillotsonPalpha : public Pair {
   void update_info();
   void set_material(int itype, const std::string &name, const palpha::Material &m);
   void eos_pass();
+  void reserve_front();
+  // the compacted flag per atom: split stiffness (pairs across the front) and compacted_viscosity
+  bool front_flag() const { return split_on || cvisc != 1.0; }
   void check_atom_style();
   void check_masses();
   void print_summary();
