@@ -151,13 +151,16 @@ __host__ __device__ void evaluate_all(const Material &m, double rho, double e, d
   o[72] = smoothing_length(3, K3, rho, 1e-5, 2e-4) + smoothing_length(2, K2, rho, 0.0, 1.0);
   o[73] = pair_smoothing_length(o[72], 1.3e-4) + neighbour_drift(1e-6 * e, 2e-6, -3e-6, o[72], 1.3e-4);
   // compaction fronts (stiffness_split_kernel.h): loading modulus, split weights, compacted flag
-  const double Kl = loading_modulus(m, pi.alpha, rho, e, pi.P, pi.c);
-  const SplitWeights sw = stiffness_split_weights(Kl, m.eos.rho0 * m.por.c_s0 * m.por.c_s0);
-  SphPairTerms ts = sph_pair_hydro(pc, 1.0e-8, -0.05, split_particle(a1, sw.wi), split_particle(a2, sw.wj), 1.0, 2.0);
-  split_density_rates(ts.drho_i, ts.drho_j, sw);
+  const double Kl = loading_modulus(m, pi.alpha, rho, e, pi.P);
+  const int fs = front_state(true, pi.alpha, m.por.alpha0);
+  const FrontPair fp = front_pair(true, 8.0, fs, FRONT_COMPACTED - fs + FRONT_POROUS, Kl,
+                                  m.eos.rho0 * m.por.c_s0 * m.por.c_s0);
+  SphPairTerms ts = sph_pair_hydro(pc, 1.0e-8, -0.05, split_particle(a1, fp.w.wi), split_particle(a2, fp.w.wj),
+                                   fp.visc, 2.0 * fp.visc);
+  split_density_rates(ts.drho_i, ts.drho_j, fp.w);
   o[74] = Kl;
   o[75] = ts.fpair + ts.drho_j + ts.de_i;
-  o[76] = sw.wi + 2.0 * is_compacted(true, pi.alpha, m.por.alpha0);
+  o[76] = fp.w.wi + 2.0 * fs;
 }
 
 __global__ void kernel(Material m, const double *rho, const double *e, double *out, int n)

@@ -34,31 +34,34 @@ def test_ringing_envelope_below_five_percent(envelopes):
     # the measurement sees the ringing of the standard pair: each layer swings to
     # +42 ... +49 % over the plateau (median +47 %)
     assert len(off) >= 10 and np.median(off[:, 1]) > 0.30, off[:, 1]
-    # with both keywords: the issue's band, 5 %, on the median over the layers crushed
-    # from 1.5 to 3.5 us (measured +1.5 %), and no layer above 10 % (measured at most +2.5 %)
+    # with both keywords: the issue's band, 5 %, for every layer crushed from 1.5 to 3.5 us
+    # (measured: median +0.3 %, at most +0.7 %)
     assert len(on) >= 10
     assert np.median(on[:, 1]) < 0.05, on[:, 1]
-    assert on[:, 1].max() < 0.10, on[:, 1]
+    assert on[:, 1].max() < 0.05, on[:, 1]
 
 
 def test_front_stays_sharp_and_errors_within_one_percent(tmp_path):
     res, _, log = compaction.run(str(tmp_path), dx=1.0e-4, extra_vars={"popts": FRONT})
     assert compaction.failed_solves(log) == 0
-    # the 1 % band of the default scene holds with both keywords (measured: shock +0.22 %,
-    # precursor -0.73 %, plateau +0.88 %)
+    # the 1 % band of the default scene holds with both keywords (measured: shock +0.19 %,
+    # precursor -0.73 %, plateau +0.90 %)
     for key, err in res.errors().items():
         assert abs(err) < 0.01, (key, err, res.verdict())
     peak, width = compaction.front_peak_and_width(res, 1.3, 1.0e-4)
-    # "a few h": the standard pair's front is 3.0 h wide, with both keywords 2.8 h; viscosity
+    # "a few h": the standard pair's front is 3.0 h wide, with both keywords 2.7 h; viscosity
     # 6 3, which also brings the peak near 3 %, widens it to 13 h (measured peak: +1.2 %)
     assert width < 4.0, width
     assert peak < 0.05, peak
 
 
-def colliding(extra_pair, speed=400.0):
-    # two porous aluminium blocks at +-speed: the contact compacts them fully (alpha = 1)
-    return block_scene(extra_pair=extra_pair,
+def colliding(extra_pair, speed=400.0, nprocs=1):
+    # two porous aluminium blocks at +-speed: the contact compacts them fully (alpha = 1). On 2
+    # ranks the cut between them is put at the contact (x = 0, a third of the box), so that the
+    # pairs across the front and the compacted pairs straddle it and use ghost K and states
+    text = block_scene(extra_pair=extra_pair,
                        velocity=f"velocity a set {speed} 0.0 0.0 units box\nvelocity b set {-speed} 0.0 0.0 units box")
+    return text + ("balance 1.0 x 0.3333333333\n" if nprocs == 2 else "")
 
 
 STATE = """
@@ -78,7 +81,7 @@ thermo_modify format float %.15g
 def test_momentum_exact_and_energy_conserved(lammps, tmp_path, nprocs, newton):
     # the split changes how a pair's pressure force and density rates are shared, never
     # their balance: momentum is exact, total energy drifts only by the time integration
-    text = f"newton {newton}\n" + colliding(FRONT) + STATE + "run 400\n"
+    text = f"newton {newton}\n" + colliding(FRONT, nprocs=nprocs) + STATE + "run 400\n"
     rc, log = lammps.run(text, str(tmp_path), nprocs=nprocs)
     assert rc == 0, log[-3000:]
     rows = last_thermo(log, ("Step",))
@@ -105,7 +108,7 @@ def test_ranks_agree_and_the_keywords_act(lammps, tmp_path, newton):
     for n, popts in ((1, FRONT), (2, FRONT), (1, "")):
         d = tmp_path / f"np{n}{'front' if popts else 'plain'}"
         d.mkdir()
-        res[(n, popts)] = run_by_site(lammps, f"newton {newton}\n" + colliding(popts), d, n, FIELDS)
+        res[(n, popts)] = run_by_site(lammps, f"newton {newton}\n" + colliding(popts, nprocs=n), d, n, FIELDS)
     for f in FIELDS:
         a, b = res[(1, FRONT)][f], res[(2, FRONT)][f]
         scale = max(np.max(np.abs(a)), 1e-30)
@@ -136,6 +139,7 @@ def test_restart_keeps_both_keywords_bitwise(lammps, tmp_path):
     ("compacted_viscosity", r"Illegal pair_style sph/tillotson/palpha compacted_viscosity command: missing argument"),
     ("split stiffness density summation", r"split stiffness needs density continuity"),
     ("porosity none compacted_viscosity 4", r"compacted_viscosity needs a porosity closure"),
+    ("porosity none split stiffness", r"split stiffness needs a porosity closure"),
 ])
 def test_bad_front_keywords_are_named(lammps, tmp_path, args, pattern):
     rc, log = lammps.run(colliding(args) + "run 1\n", str(tmp_path))

@@ -7,7 +7,7 @@
 
 #include "host/material_io.h"
 #include "physics/alpha_solver_kernel.h"
-#include "physics/sph_pair_kernel.h"
+#include "physics/kernel_correction_kernel.h"
 #include "physics/stiffness_split_kernel.h"
 
 #include <gtest/gtest.h>
@@ -70,7 +70,7 @@ TEST(LoadingModulus, CrushCurveMatchesTheImplicitSolve)
     const double alpha_p = unloaded_alpha(m.por, alpha, P, m.por.alpha0);
     const AlphaSolve s = solve_alpha(m, rho, e, alpha_p, alpha, ALPHA_NEWTON, 1e-14, 100);
     ASSERT_NEAR(s.alpha, alpha, 1e-10) << P;    // the state lies on the crush curve
-    const double K = loading_modulus(m, alpha, rho, e, s.P, 4000.0);
+    const double K = loading_modulus(m, alpha, rho, e, s.P);
     const double Kfd = loading_modulus_fd(m, rho, e, alpha_p, 1e-6);
     // Richardson leaves O(d^2) = 1e-12 relative; the solve's 1e-14 in alpha, amplified by
     // 1/d = 1e6 in the difference, up to ~1e-7 of K: 1e-6 relative (seen: at most 5e-8)
@@ -95,22 +95,52 @@ TEST(LoadingModulus, SolidMatrixIsTheAdiabaticModulus)
     const double d = 1e-5 * rho;
     auto Pt = [&](double dr) { return tillotson(m.eos, rho + dr, e + P / (rho * rho) * dr).P; };
     const double Kfd = rho * (Pt(d) - Pt(-d)) / (2.0 * d);
-    const double K = loading_modulus(m, 1.0, rho, e, P, 5000.0);
+    const double K = loading_modulus(m, 1.0, rho, e, P);
     // central difference: O(d^2) = 1e-10 relative, and the round-off of P (1e-16) over
     // d = 1e-5 gives 1e-11: 1e-9 relative (seen: 2e-12)
     EXPECT_NEAR(K, Kfd, 1e-9 * Kfd) << eta;
   }
 }
 
+TEST(LoadingModulus, SolvedStatesTakeThePlasticTangent)
+{
+  // the production path: alpha from the implicit solve, which ends a little below the crush
+  // curve (measured: 3.5e-10 with Newton, 3.3e-9 with bisection at tol 1e-10); within
+  // CRUSH_CURVE_MARGIN the modulus is the plastic one, not the elastic one (~25 times larger)
+  const Material m = load("porous_aluminium");
+  for (double tol : {1e-10, 1e-8})
+    for (int method : {ALPHA_NEWTON, ALPHA_BISECTION})
+      for (double P : {2.0e8, 4.0e8, 6.0e8}) {
+        const double alpha = crush_alpha(m.por, P), e = 2.0e4;
+        const double rho = rho_at(m, alpha, e, P);
+        const double alpha_p = unloaded_alpha(m.por, alpha, P, m.por.alpha0);
+        const AlphaSolve s = solve_alpha(m, rho, e, alpha_p, alpha_p, method, tol, 20);
+        ASSERT_TRUE(s.converged) << method << " " << P;
+        ASSERT_LT(std::fabs(s.alpha - crush_alpha(m.por, s.P)), CRUSH_CURVE_MARGIN) << method << " " << tol;
+        const double K = loading_modulus(m, s.alpha, rho, e, s.P);
+        const double Kfd = loading_modulus_fd(m, rho, e, alpha_p, 1e-6);
+        // the solve's error in alpha (<= 3e-7) moves the tangent by about as much relative
+        // (the crush slope is smooth away from P_s); the difference's own error is below 1e-6
+        EXPECT_NEAR(K, Kfd, 1e-5 * Kfd) << method << " tol " << tol << " P = " << P;
+      }
+  // a state below the crush curve by more than the margin is elastic: the stiff tangent
+  const double P = 4.0e8, e = 2.0e4, ac = crush_alpha(m.por, P);
+  const double below = ac - 1e-4, near = ac - 0.5 * CRUSH_CURVE_MARGIN;
+  EXPECT_GT(loading_modulus(m, below, rho_at(m, below, e, P), e, P),
+            5.0 * loading_modulus(m, near, rho_at(m, near, e, P), e, P));
+}
+
 TEST(LoadingModulus, InvalidStatesGetTheFloor)
 {
   const Material m = load("porous_aluminium");
-  const double c = 4000.0, rho = 2000.0;
-  const double floor = LOADING_MODULUS_FLOOR * rho * c * c;
-  EXPECT_EQ(loading_modulus(m, 0.5, rho, 1e4, 1e8, c), floor);              // alpha < 1
-  EXPECT_EQ(loading_modulus(m, 1.2, rho, std::nan(""), 1e8, c), floor);      // e not finite
-  EXPECT_EQ(loading_modulus(m, 1.2, 0.0, 1e4, 1e8, c), 0.0);                 // rho = 0: floor 0
-  EXPECT_GT(loading_modulus(m, 1.2, rho, 1e4, 1e8, c), floor);
+  const double rho = 2000.0;
+  const double floor = LOADING_MODULUS_FLOOR * m.eos.A;    // never 0: the weights stay in (0, 2)
+  EXPECT_GT(floor, 0.0);
+  EXPECT_EQ(loading_modulus(m, 0.5, rho, 1e4, 1e8), floor);              // alpha < 1
+  EXPECT_EQ(loading_modulus(m, 1.2, rho, std::nan(""), 1e8), floor);      // e not finite
+  EXPECT_EQ(loading_modulus(m, 1.2, 0.0, 1e4, 1e8), floor);               // rho = 0
+  EXPECT_EQ(loading_modulus(m, 1.2, rho, 1e4, HUGE_VAL), floor);          // P not finite
+  EXPECT_GT(loading_modulus(m, 1.2, rho, 1e4, 1e8), floor);
 }
 
 TEST(SplitWeights, SumsLimitsAndGuards)
@@ -168,32 +198,65 @@ TEST(SplitPair, ConservesEnergyAndMomentumAndSendsStrainToTheSoftSide)
     }
 }
 
-TEST(Compacted, LastFractionOfTheCrush)
+TEST(FrontState, LastFractionOfTheCrush)
 {
   const double a0 = 1.275;
-  EXPECT_TRUE(is_compacted(true, 1.0, a0));
-  EXPECT_TRUE(is_compacted(true, 1.0 + 0.049 * (a0 - 1.0), a0));
-  EXPECT_FALSE(is_compacted(true, 1.0 + 0.051 * (a0 - 1.0), a0));
-  EXPECT_FALSE(is_compacted(false, 1.0, a0));    // a solid type is never "compacted"
+  EXPECT_EQ(front_state(true, 1.0, a0), FRONT_COMPACTED);
+  EXPECT_EQ(front_state(true, 1.0 + 0.049 * (a0 - 1.0), a0), FRONT_COMPACTED);
+  EXPECT_EQ(front_state(true, 1.0 + 0.051 * (a0 - 1.0), a0), FRONT_POROUS);
+  EXPECT_EQ(front_state(false, 1.0, a0), FRONT_SOLID);    // a solid type is never part of a front
 }
 
 TEST(FrontPair, SplitAcrossTheFrontViscosityBehindIt)
 {
-  const double Kc = 7.6e10, Kp = 2.5e9;
-  // across the front: split, no viscosity factor
-  FrontPair p = front_pair(true, 8.0, true, false, Kc, Kp);
-  EXPECT_EQ(p.w.wi, stiffness_split_weights(Kc, Kp).wi);
-  EXPECT_EQ(p.visc, 1.0);
+  const double Kc = 7.6e10, Kp = 2.5e9, Ks = 1.6e11;
+  // across the front (compacted - porous, either order): split, no viscosity factor
+  for (int swap : {0, 1}) {
+    const FrontPair p = swap ? front_pair(true, 8.0, FRONT_POROUS, FRONT_COMPACTED, Kp, Kc)
+                             : front_pair(true, 8.0, FRONT_COMPACTED, FRONT_POROUS, Kc, Kp);
+    const SplitWeights w = swap ? stiffness_split_weights(Kp, Kc) : stiffness_split_weights(Kc, Kp);
+    EXPECT_EQ(p.w.wi, w.wi);
+    EXPECT_EQ(p.w.wj, w.wj);
+    EXPECT_NE(p.w.wi, 1.0);
+    EXPECT_EQ(p.visc, 1.0);
+  }
   // behind it: the factor, no split (two compacted particles: the standard share)
-  p = front_pair(true, 8.0, true, true, Kc, 0.9 * Kc);
+  FrontPair p = front_pair(true, 8.0, FRONT_COMPACTED, FRONT_COMPACTED, Kc, 0.9 * Kc);
   EXPECT_EQ(p.w.wi, 1.0);
   EXPECT_EQ(p.visc, 8.0);
-  // ahead of it (crushing and elastic precursor particles): neither
-  p = front_pair(true, 8.0, false, false, 3.6e10, Kp);
-  EXPECT_EQ(p.w.wi, 1.0);
-  EXPECT_EQ(p.w.wj, 1.0);
-  EXPECT_EQ(p.visc, 1.0);
+  // ahead of it (crushing and elastic precursor particles), and a solid type against compacted
+  // or porous material (an impactor): neither
+  for (int sj : {FRONT_POROUS, FRONT_COMPACTED, FRONT_SOLID}) {
+    p = front_pair(true, 8.0, sj == FRONT_POROUS ? FRONT_POROUS : FRONT_SOLID, sj, Ks, Kp);
+    EXPECT_EQ(p.w.wi, 1.0) << sj;
+    EXPECT_EQ(p.w.wj, 1.0) << sj;
+    EXPECT_EQ(p.visc, 1.0) << sj;
+  }
   // split off
-  p = front_pair(false, 8.0, true, false, Kc, Kp);
+  p = front_pair(false, 8.0, FRONT_COMPACTED, FRONT_POROUS, Kc, Kp);
   EXPECT_EQ(p.w.wi, 1.0);
+}
+
+TEST(SplitPair, CorrectedBranchConservesEnergyToo)
+{
+  // the kernel-correction pair (sph_pair_corrected) with the weighted pressure terms and
+  // density rates, as the pair style calls it: force power + both particles' heat = 0, and each
+  // particle's p dV is its own, for non-symmetric C_i != C_j and an oblique pair
+  const SphPairConst pc = sph_pair_const(3, 1.3e-4, 0.1);
+  const double dx = 9.0e-5, dy = 2.0e-5, dz = -3.0e-5, vx = -30.0, vy = 4.0, vz = 2.5;
+  const double r2 = dx * dx + dy * dy + dz * dz, vdotx = vx * dx + vy * dy + vz * dz;
+  const SphParticle a = {1.2e-8, 2750.0, 5500.0, pressure_term(2.0e9, 2750.0)};
+  const SphParticle b = {1.1e-8, 2400.0, 4700.0, pressure_term(3.0e8, 2400.0)};
+  const Sym3 Ci{1.1, 0.95, 1.02, 0.04, -0.03, 0.02}, Cj{0.9, 1.05, 0.97, -0.02, 0.05, 0.01};
+  const SplitWeights w = stiffness_split_weights(7.6e10, 2.5e9);
+  const SphParticle aw = split_particle(a, w.wi), bw = split_particle(b, w.wj);
+  const SphPairTerms t = sph_pair_hydro(pc, r2, vdotx, aw, bw, 1.0, 2.0);
+  SphPairCorrected c = sph_pair_corrected(t.gw, t.Pi, dx, dy, dz, vx, vy, vz, a.m, b.m, aw.prho2, bw.prho2,
+                                          sym3_zero(), sym3_zero(), Ci, Cj);
+  split_density_rates(c.drho_i, c.drho_j, w);
+  const double power = c.fx * vx + c.fy * vy + c.fz * vz, heat = a.m * c.de_i + b.m * c.de_j;
+  EXPECT_NEAR(power + heat, 0.0, 1e-14 * std::fabs(power));    // round-off of terms of size |power|
+  const double visc = 0.5 * t.Pi * vdotx * t.gw;
+  EXPECT_NEAR(c.de_i - b.m * visc, a.prho2 * c.drho_i, 1e-13 * std::fabs(a.prho2 * c.drho_i));
+  EXPECT_NEAR(c.de_j - a.m * visc, b.prho2 * c.drho_j, 1e-13 * std::fabs(b.prho2 * c.drho_j));
 }

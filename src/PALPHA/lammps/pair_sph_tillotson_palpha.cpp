@@ -36,6 +36,7 @@
 #include "physics/damage_kernel.h"
 #include "physics/kernel_correction_kernel.h"
 #include "physics/particle_eos_kernel.h"
+#include "physics/stiffness_split_kernel.h"
 #include "physics/sph_pair_kernel.h"
 #include "physics/sph_step_kernel.h"
 
@@ -408,9 +409,10 @@ void PairSPHTillotsonPalpha::settings(int narg, char **arg)
   if (split_on && density_sum)
     error->all(FLERR, "Pair style sph/tillotson/palpha: split stiffness needs density continuity (it weights "
                       "the pair's density rates, which density summation does not integrate)");
-  if (cvisc != 1.0 && closure_ == NONE)
-    error->all(FLERR, "Pair style sph/tillotson/palpha: compacted_viscosity needs a porosity closure (newton, "
-                      "bisection or rate; with porosity none no particle is compacted)");
+  if (closure_ == NONE && (split_on || cvisc != 1.0))
+    error->all(FLERR, "Pair style sph/tillotson/palpha: {} needs a porosity closure (newton, bisection or rate; "
+                      "with porosity none no particle is compacted)",
+               split_on ? "split stiffness" : "compacted_viscosity");
   // per-atom h: a cap is needed (it sets the ghost cutoff and the bins), and
   // its keywords mean nothing with h fixed
   if (!h_var) {
@@ -729,8 +731,8 @@ void PairSPHTillotsonPalpha::eos_pass()
       flags[i] = porous ? r.bisection + 2 * (1 - r.converged) : 0.0;
     }
     P[i] = dmg ? palpha::damaged_pressure(r.P, dmg[i]) : r.P;
-    if (split_on) kload[i] = palpha::loading_modulus(tt.mat, r.alpha, rho[i], e[i], r.P, r.c);
-    if (front_flag()) compact[i] = palpha::is_compacted(porous, r.alpha, tt.mat.por.alpha0) ? 1.0 : 0.0;
+    if (split_on) kload[i] = palpha::loading_modulus(tt.mat, r.alpha, rho[i], e[i], r.P);
+    if (front_flag()) compact[i] = palpha::front_state(porous, r.alpha, tt.mat.por.alpha0);
     // with strength the signal speed is the longitudinal one (time step, viscosity)
     c[i] = (strength && tt.mat.str.mu > 0.0)
         ? palpha::longitudinal_speed(r.c, palpha::porous_shear_modulus(tt.mat.str, r.alpha), rho[i])
@@ -1031,8 +1033,9 @@ template <int FEAT> void PairSPHTillotsonPalpha::pair_loop()
       // density rates, and the viscosity factor of pairs of compacted particles
       palpha::SplitWeights w = {1.0, 1.0};
       if constexpr (FRONT) {
-        const palpha::FrontPair fp = palpha::front_pair(split_on, cvisc, compact[i] > 0.0, compact[j] > 0.0,
-                                                        split_on ? kload[i] : 0.0, split_on ? kload[j] : 0.0);
+        const palpha::FrontPair fp =
+            palpha::front_pair(split_on, cvisc, static_cast<int>(compact[i]), static_cast<int>(compact[j]),
+                               split_on ? kload[i] : 0.0, split_on ? kload[j] : 0.0);
         w = fp.w;
         fb *= fp.visc;
       }

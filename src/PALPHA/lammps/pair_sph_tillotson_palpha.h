@@ -90,7 +90,7 @@ class PairSPHTillotsonPalpha : public Pair {
   std::vector<double> balsara;                  // balsara: factor f per owned and ghost atom
   std::vector<double> rhosum;                   // density summation: partial sums, owned and ghost
   std::vector<double> kload;                    // split stiffness: loading modulus K per owned and ghost atom
-  std::vector<double> compact;                  // compacted_viscosity: 1 for a compacted porous atom, else 0
+  std::vector<double> compact;                  // split / compacted_viscosity: palpha::FrontState per atom
   palpha_glue::PairInfo info;                   // what fix sph/palpha sees (extract)
 
   FixSPHPalpha *fix;
@@ -123,7 +123,7 @@ class PairSPHTillotsonPalpha : public Pair {
   void set_material(int itype, const std::string &name, const palpha::Material &m);
   void eos_pass();
   void reserve_front();
-  // the compacted flag per atom: split stiffness (pairs across the front) and compacted_viscosity
+  // the front state per atom (solid, porous, compacted): split stiffness (pairs across the front) and compacted_viscosity
   bool front_flag() const { return split_on || cvisc != 1.0; }
   void check_atom_style();
   void check_masses();

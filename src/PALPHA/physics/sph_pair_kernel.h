@@ -20,7 +20,6 @@
 #define PALPHA_SPH_PAIR_KERNEL_H
 
 #include "sph_kernel.h"
-#include "stiffness_split_kernel.h"
 #include "strength_kernel.h"
 
 namespace palpha {
@@ -79,22 +78,6 @@ PALPHA_INLINE SphPairTerms sph_pair_hydro(const SphPairConst &pc, double r2, dou
   t.r = r;
   t.Pi = av.Pi;
   return t;
-}
-
-// The stiffness split (stiffness_split_kernel.h) on the pair terms: the
-// particle's pressure term P/rho^2 carries its weight w (force and p dV
-// work), and so does its density rate. Called with the weights of
-// stiffness_split_weights(); w = 1 is the standard pair.
-PALPHA_INLINE SphParticle split_particle(SphParticle p, double w)
-{
-  p.prho2 *= w;
-  return p;
-}
-
-PALPHA_INLINE void split_density_rates(double &drho_i, double &drho_j, const SplitWeights &w)
-{
-  drho_i *= w.wi;
-  drho_j *= w.wj;
 }
 
 // S/rho^2 of one particle, the factor of its deviatoric stress in the pair
