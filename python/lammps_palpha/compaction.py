@@ -32,6 +32,7 @@ from dataclasses import dataclass
 import numpy as np
 
 import lammps_palpha as lp
+from lammps_palpha import dump
 
 PISTON_SPEED = 458.0
 EXAMPLE = os.path.join("examples", "planar-compaction", "in.planar-compaction")
@@ -253,17 +254,8 @@ run       1000000
 
 
 def read_frames(path: str) -> list[dict]:
-    """Every frame of a LAMMPS text dump (columns by name)."""
-    frames = []
-    with open(path) as f:
-        for line in f:
-            if line.startswith("ITEM: NUMBER OF ATOMS"):
-                n = int(next(f))
-            elif line.startswith("ITEM: ATOMS"):
-                cols = line.split()[2:]
-                a = np.loadtxt([next(f) for _ in range(n)], ndmin=2)
-                frames.append({c: a[:, k] for k, c in enumerate(cols)})
-    return frames
+    """Every frame of a LAMMPS text dump as a dict of columns (lammps_palpha.dump)."""
+    return [fr.data for fr in dump.frames(path)]
 
 
 def ringing_envelope(frames: list[dict], plateau: float, us: float, dx: float, dt_dump: float,

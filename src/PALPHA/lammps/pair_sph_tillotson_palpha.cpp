@@ -1042,7 +1042,7 @@ template <int FEAT> void PairSPHTillotsonPalpha::pair_loop()
       const palpha::SphParticle piw = FRONT ? palpha::split_particle(pi, w.wi) : pi;
       const palpha::SphParticle pjw = FRONT ? palpha::split_particle(pj, w.wj) : pj;
       palpha::SphPairTerms t = palpha::sph_pair_hydro(kij, r2, vdotx, piw, pjw, fb * av_alpha, fb * av_beta);
-      if constexpr (FRONT) palpha::split_density_rates(t.drho_i, t.drho_j, w);
+      if constexpr (FRONT && !CORR) palpha::split_density_rates(t.drho_i, t.drho_j, w);    // (CORR: below)
       const bool scatter_j = newton_pair || j < nlocal;
       double fx, fy, fz, drho_i, drho_j, de_i, de_j;
       if constexpr (CORR) {
