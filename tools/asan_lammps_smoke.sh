@@ -8,13 +8,19 @@
 # MPI ranks, a write_restart/read_restart cycle, and a scene with strength
 # (solid and porous, Collins yield) on 2 ranks. Exits non-zero on any
 # sanitizer report or LAMMPS error.
+# Run time (doc/testing.md, "Run time"): the plugin is built at -O1 (-g kept:
+# ASan's own recommendation for usable speed with exact reports; -O0 ran
+# 4 times slower), the example runs stop at 1.5 us (the code paths of the
+# 3.5 us example are all reached by then: crushing, elastic branch, write_dump and
+# the loop of runs), and the 1-rank checks run two at a time (2 cores);
+# each check prints its wall time.
 set -euo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 VENV=${PALPHA_VENV:-$ROOT/.venv}
 PY="$VENV/bin/python"
 BUILD="$ROOT/build/plugin-asan"
 cmake -S "$ROOT" -B "$BUILD" -G Ninja -DPALPHA_BUILD_PLUGIN=ON -DPython_EXECUTABLE="$PY" -DCMAKE_BUILD_TYPE=Debug \
-  "-DCMAKE_CXX_FLAGS=-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined" \
+  "-DCMAKE_CXX_FLAGS=-O1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined" \
   "-DCMAKE_MODULE_LINKER_FLAGS=-fsanitize=address,undefined" >/dev/null
 cmake --build "$BUILD"
 LMP=$("$PY" -c "import lammps, os; print(os.path.join(os.path.dirname(lammps.__file__), 'lmp'))")
@@ -26,20 +32,28 @@ WORK=$(mktemp -d)
 trap 'rm -rf "$WORK"' EXIT
 cd "$WORK"
 check() {    # name, command...
-  local name=$1; shift
+  local name=$1 t0=$SECONDS; shift
   if ! "$@" > "$name.out" 2>&1 || grep -qE "runtime error|AddressSanitizer|ERROR" "$name.out"; then
     echo "asan smoke: $name FAILED"; tail -40 "$name.out"; exit 1
   fi
-  echo "asan smoke: $name ok"
+  echo "asan smoke: $name ok ($((SECONDS - t0)) s)"
+}
+wait_all() {  # pids of checks started with &: fails the smoke if any failed
+  local rc=0 p
+  for p in "$@"; do wait "$p" || rc=1; done
+  [ $rc -eq 0 ] || exit 1
 }
 EX="$ROOT/examples/planar-compaction/in.planar-compaction"
-for c in newton bisection rate; do
-  check "example-$c" "$LMP" -in "$EX" -var dx 2e-4 -var closure "$c" -var out "p$c" -log none -nocite
-done
-check "example-2ranks" "$VENV/bin/mpiexec" -n 2 "$LMP" -in "$EX" -var dx 2e-4 -var out p2 -log none -nocite
+SNAP=(-var snap 1.0e-6 1.5e-6)   # two of the example's five snapshots (1.5 of 3.5 us)
+check "example-newton" "$LMP" -in "$EX" -var dx 2e-4 -var closure newton "${SNAP[@]}" -var out pnewton -log none -nocite & a=$!
+check "example-bisection" "$LMP" -in "$EX" -var dx 2e-4 -var closure bisection "${SNAP[@]}" -var out pbisection -log none -nocite & b=$!
+wait_all $a $b
 sed -e 's/^variable    snap index.*/variable    snap index 1.0e-6/' "$EX" > in.first
 printf 'write_restart half.restart\n' >> in.first
-check "restart-write" "$LMP" -in in.first -var dx 2e-4 -var out r1 -log none -nocite
+check "example-rate" "$LMP" -in "$EX" -var dx 2e-4 -var closure rate "${SNAP[@]}" -var out prate -log none -nocite & a=$!
+check "restart-write" "$LMP" -in in.first -var dx 2e-4 -var out r1 -log none -nocite & b=$!
+wait_all $a $b
+check "example-2ranks" "$VENV/bin/mpiexec" -n 2 "$LMP" -in "$EX" -var dx 2e-4 "${SNAP[@]}" -var out p2 -log none -nocite
 cat > in.second <<IN
 units si
 read_restart half.restart
@@ -147,7 +161,7 @@ sed -e 's/fix dmg all sph\/damage seed 5$/fix dmg all sph\/damage seed 5 growth 
 check "damage-gk-restart" "$VENV/bin/mpiexec" -n 2 "$LMP" -in in.damage2_gk -log none -nocite
 # per-atom h: the example with every pair option on 2 ranks (size list, rebuild
 # trigger, h sent to ghosts), and the damage bar with fragments through a restart
-check "example-hvar-2ranks" "$VENV/bin/mpiexec" -n 2 "$LMP" -in "$EX" -var dx 2e-4 \
+check "example-hvar-2ranks" "$VENV/bin/mpiexec" -n 2 "$LMP" -in "$EX" -var dx 2e-4 "${SNAP[@]}" \
     -var popts "h variable h_max 4e-4 correction yes balsara yes" -var out pv -log none -nocite
 sed -e 's/^atom_style atomic/atom_style sphere/' -e 's/^mass 1 2.7e-9/set type 1 mass 2.7e-9/' \
     -e 's/^pair_style sph\/tillotson\/palpha porosity none/pair_style sph\/tillotson\/palpha porosity none h variable h_max 2e-4/' \
@@ -158,14 +172,14 @@ sed -e 's/dmg.restart/dmg_hv.restart/' in.damage2 > in.damage2_hv
 check "damage-hvar-restart" "$VENV/bin/mpiexec" -n 2 "$LMP" -in in.damage2_hv -log none -nocite
 # density summation (its pre-pass, reverse communication and h sent first) on 2 ranks,
 # with per-atom h and with fixed h
-check "example-sum-hvar-2ranks" "$VENV/bin/mpiexec" -n 2 "$LMP" -in "$EX" -var dx 2e-4 \
+check "example-sum-hvar-2ranks" "$VENV/bin/mpiexec" -n 2 "$LMP" -in "$EX" -var dx 2e-4 "${SNAP[@]}" \
     -var popts "density summation h variable h_max 4e-4" -var out ps -log none -nocite
-check "example-sum-2ranks" "$VENV/bin/mpiexec" -n 2 "$LMP" -in "$EX" -var dx 2e-4 \
+check "example-sum-2ranks" "$VENV/bin/mpiexec" -n 2 "$LMP" -in "$EX" -var dx 2e-4 "${SNAP[@]}" \
     -var popts "density summation" -var out pf -log none -nocite
 # compaction fronts: the loading modulus and the compacted flag sent to ghosts, the split
 # pair terms, with the correction (its branch takes the weights too) and with per-atom h
-check "example-front-2ranks" "$VENV/bin/mpiexec" -n 2 "$LMP" -in "$EX" -var dx 2e-4 \
+check "example-front-2ranks" "$VENV/bin/mpiexec" -n 2 "$LMP" -in "$EX" -var dx 2e-4 "${SNAP[@]}" \
     -var popts "split stiffness compacted_viscosity 8 correction yes" -var out pk -log none -nocite
-check "example-front-hvar-2ranks" "$VENV/bin/mpiexec" -n 2 "$LMP" -in "$EX" -var dx 2e-4 \
+check "example-front-hvar-2ranks" "$VENV/bin/mpiexec" -n 2 "$LMP" -in "$EX" -var dx 2e-4 "${SNAP[@]}" \
     -var popts "split stiffness compacted_viscosity 8 h variable h_max 4e-4" -var out pkh -log none -nocite
 echo "asan smoke: all passed"

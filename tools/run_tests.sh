@@ -3,35 +3,83 @@
 # SPDX-FileCopyrightText: 2026 lammps-palpha developers
 # Set up and run the whole test suite: C++ (GoogleTest via CTest, a release
 # build and an ASan+UBSan build, warnings as errors) and Python (pytest).
-# Exits non-zero if any part fails.
+# Exits non-zero if any part fails; ends with the wall time of each part.
+# The LAMMPS suites run on $PALPHA_TEST_WORKERS pytest-xdist workers (default 2,
+# one per core; 1 = sequential); the tier-2 LAMMPS build runs at the lowest
+# priority in the background from the start, on the cycles the other parts
+# leave idle (doc/testing.md, "Run time").
 set -uo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 VENV=${PALPHA_VENV:-$ROOT/.venv}
+WORKERS=${PALPHA_TEST_WORKERS:-2}
 cd "$ROOT"
-bash tools/setup.sh || { echo "run_tests: setup failed"; exit 1; }
 
 status=0
-run() { echo; echo "==== $*"; "$@" || status=1; }
+PART_NAMES=() PART_SECS=() PART_RESULTS=() CUR=""
+end_part() {
+  if [ -n "$CUR" ]; then PART_NAMES+=("$CUR"); PART_SECS+=($((SECONDS - CUR_T0))); PART_RESULTS+=("$CUR_RESULT"); fi
+  CUR=""
+}
+part() { end_part; CUR=$1; CUR_T0=$SECONDS; CUR_RESULT=ok; echo; echo "######## $CUR"; }
+summary() {
+  end_part
+  echo
+  echo "run_tests: wall time of each part"
+  local i
+  for i in "${!PART_NAMES[@]}"; do
+    printf '  %-46s %5d s  %s\n' "${PART_NAMES[$i]}" "${PART_SECS[$i]}" "${PART_RESULTS[$i]}"
+  done
+  printf '  %-46s %5d s  (%d min %02d s)\n' "total" "$SECONDS" $((SECONDS / 60)) $((SECONDS % 60))
+}
+run() { echo; echo "==== $*"; "$@" || { status=1; CUR_RESULT=FAILED; }; }
+xdist() { [ "$WORKERS" -gt 1 ] && echo "-n $WORKERS --dist loadgroup"; }
 
+part "setup (tools/setup.sh)"
+if ! bash tools/setup.sh; then CUR_RESULT=FAILED; summary; echo "run_tests: setup failed"; exit 1; fi
+
+# Tier-2 LAMMPS (LAMMPS 4 Jul 2026 from Debian's source with KOKKOS + Open MPI),
+# built once (~12-15 min on 2 cores) and cached under ~/.cache/lammps-palpha:
+# started now under nice 19 in the background, so that the parts below have the
+# cores first and the build takes what they leave idle (downloads, unpacking,
+# serial compiles and links, 1-core tests, the tails of parallel parts). Its apt
+# step (Open MPI & co.) runs after setup's, never beside it; the tier-1 parts use
+# the wheel's MPICH by absolute path. Its log is printed where tier 2 waits for it.
+T2LOG=$ROOT/build/tier2-build.log
+mkdir -p build
+nice -n 19 bash tools/tier2/build_lammps.sh > "$T2LOG" 2>&1 &
+T2PID=$!
+
+part "C++ release build + ctest"
 run cmake -S . -B build/tests -G Ninja -DPALPHA_BUILD_TESTS=ON -DCMAKE_BUILD_TYPE=Release
 run cmake --build build/tests -j2
 run ctest --test-dir build/tests -j2 --output-on-failure
 
+part "C++ ASan+UBSan build + ctest"
 run cmake -S . -B build/asan -G Ninja -DPALPHA_BUILD_TESTS=ON -DPALPHA_SANITIZE=ON -DCMAKE_BUILD_TYPE=Debug
 run cmake --build build/asan -j2
 # the nvcc tests do not use the sanitizer flags; they ran in the release tree
 run ctest --test-dir build/asan -j2 --output-on-failure -E nvcc
 
+part "pytest unittest/python"
 run "$VENV/bin/python" -m pytest -q -rs unittest/python
 # the plugin itself under ASan + UBSan in real LAMMPS runs (tier 1)
+part "ASan+UBSan LAMMPS smoke"
 run bash tools/asan_lammps_smoke.sh
-# LAMMPS-level tests of the plugin (tier 1: the PyPI wheel's lmp, MPICH ranks)
-run env PALPHA_STRICT=1 "$VENV/bin/python" -m pytest -q -rs unittest/lammps --ignore=unittest/lammps/test_tier2_kokkos.py
+# LAMMPS-level tests of the plugin (tier 1: the PyPI wheel's lmp, MPICH ranks): the whole suite
+part "tier-1 LAMMPS tests (unittest/lammps)"
+# shellcheck disable=SC2046
+run env PALPHA_STRICT=1 "$VENV/bin/python" -m pytest -q -rs $(xdist) --durations=25 unittest/lammps \
+  --ignore=unittest/lammps/test_tier2_kokkos.py
 
-# Tier 2: LAMMPS 4 Jul 2026 from Debian's source with KOKKOS + Open MPI,
-# built once (~12 min) and cached under ~/.cache/lammps-palpha; our plugin
-# is built against it and the same LAMMPS tests run through its lmp.
-if run bash tools/tier2/build_lammps.sh; then
+# Tier 2: our plugin is built against the tier-2 LAMMPS and the tier-2 selection of the
+# same LAMMPS tests (unittest/lammps/conftest.py, TIER2) runs through its lmp.
+part "tier-2 LAMMPS build (wait for the background)"
+t2ok=0
+wait "$T2PID" && t2ok=1
+echo "==== tools/tier2/build_lammps.sh (nice 19, in the background since the setup; log $T2LOG)"
+cat "$T2LOG"
+if [ $t2ok -eq 1 ]; then
+  part "tier-2 plugin build"
   T2ENV=${PALPHA_T2_ENV:-${PALPHA_CACHE:-$HOME/.cache/lammps-palpha}/tier2.env}
   # shellcheck disable=SC1090
   source "$T2ENV"
@@ -44,16 +92,23 @@ if run bash tools/tier2/build_lammps.sh; then
       ${T2_MPICXX:+-DMPI_CXX_COMPILER="$T2_MPICXX"} \
       -DCMAKE_MODULE_LINKER_FLAGS=-Wl,--allow-shlib-undefined
   run cmake --build build/plugin-tier2
+  part "tier-2 LAMMPS tests (selection)"
   # and its launcher: Open MPI's mpirun by absolute path when installed (a
   # bare "mpirun" may be MPICH's, first on the PATH of an activated venv)
   T2_MPIRUN=$PALPHA_T2_MPIRUN
   if command -v mpirun.openmpi > /dev/null; then
     T2_MPIRUN="$(command -v mpirun.openmpi) --allow-run-as-root --oversubscribe"
   fi
+  # shellcheck disable=SC2046
   run env PALPHA_STRICT=1 PALPHA_LMP="$ROOT/tools/tier2/lmp" PALPHA_MPIRUN="$T2_MPIRUN" \
-    PALPHA_PLUGIN_DIR="$ROOT/build/plugin-tier2" "$VENV/bin/python" -m pytest -q -rs unittest/lammps --deselect unittest/lammps/test_plugin_tier1.py
+    PALPHA_PLUGIN_DIR="$ROOT/build/plugin-tier2" "$VENV/bin/python" -m pytest -q -rs $(xdist) --durations=25 \
+    unittest/lammps --deselect unittest/lammps/test_plugin_tier1.py
+else
+  echo "run_tests: the tier-2 LAMMPS build failed (log above): no tier-2 tests"
+  status=1; CUR_RESULT=FAILED
 fi
 
+summary
 echo
 if [ $status -eq 0 ]; then echo "run_tests: all parts passed"; else echo "run_tests: FAILURES (see above)"; fi
 exit $status

@@ -5,7 +5,7 @@
 # on a fresh Debian machine or an existing one. Idempotent.
 #   system (Debian): C++ compiler, CMake, Ninja, GoogleTest, Eigen
 #   Python: a virtual environment ($PALPHA_VENV, default <repo>/.venv) with
-#           numpy, scipy, matplotlib, pytest, mpmath, nanobind,
+#           numpy, scipy, matplotlib, pytest, pytest-xdist, mpmath, nanobind,
 #           scikit-build-core, the PyPI LAMMPS wheel (tier 1, with MPICH)
 #           and this package (pip install .: extension + LAMMPS plugin)
 set -euo pipefail
@@ -38,7 +38,7 @@ if [ ! -x "$VENV/bin/python" ]; then
   python3 -m venv "$VENV"
 fi
 "$VENV/bin/python" -m pip install -q --disable-pip-version-check \
-  "numpy>=1.22" "scipy>=1.8" "matplotlib>=3.5" "pytest>=7" "mpmath>=1.3" \
+  "numpy>=1.22" "scipy>=1.8" "matplotlib>=3.5" "pytest>=7" "pytest-xdist>=3.5" "mpmath>=1.3" \
   "nanobind>=2.0" "scikit-build-core>=0.10" "lammps[mpi]==2025.7.22.4.0"
 # --no-build-isolation: build against the tools above, no second download;
 # warnings are errors for the project's own build (a user's pip install is not)

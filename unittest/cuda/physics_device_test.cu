@@ -25,7 +25,7 @@
 
 using namespace palpha;
 
-constexpr int NOUT = 77;
+constexpr int NOUT = 78;
 
 __host__ __device__ void evaluate_all(const Material &m, double rho, double e, double *o)
 {
@@ -161,6 +161,10 @@ __host__ __device__ void evaluate_all(const Material &m, double rho, double e, d
   o[74] = Kl;
   o[75] = ts.fpair + ts.drho_j + ts.de_i;
   o[76] = fp.w.wi + 2.0 * fs;
+  {
+    const double S6[6] = {1e8 * (rho / 2000.0), -2e8, 1e8, e * 1e12, -1e7, 2e7};
+    o[77] = stress_defect(S6, rho);
+  }
 }
 
 __global__ void kernel(Material m, const double *rho, const double *e, double *out, int n)

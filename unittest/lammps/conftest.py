@@ -9,10 +9,14 @@ PALPHA_MPIRUN to its mpirun prefix and PALPHA_PLUGIN_DIR to the directory
 of the tier-2 palphaplugin.so (tools/run_tests.sh does this).
 """
 
+import contextlib
+import fcntl
+import functools
 import os
 import re
 import subprocess
 import sys
+import tempfile
 
 import numpy as np
 import pytest
@@ -22,6 +26,50 @@ from lammps_palpha import compaction
 
 TIER = 2 if os.environ.get("PALPHA_LMP") else 1
 POTENTIALS = lp.potentials_dir()
+
+
+@contextlib.contextmanager
+def cores(nprocs):
+    """Under pytest-xdist (tools/run_tests.sh: 2 workers on 2 cores) a LAMMPS run on
+    several MPI ranks takes all cores: it waits until the other worker's run has ended,
+    and keeps the other worker's next runs waiting until it is done; 1-rank runs of the
+    workers share the cores. MPI ranks busy-wait for their messages, so a rank that
+    shares a core with another process slows its partners several times over (two
+    2-rank tests at once on 2 cores: 4 ranks at 28 % CPU each). A reader-writer lock
+    on two files in the temp directory, one per test session (xdist's run id); the
+    gate gives a waiting multi-rank run precedence. Outside xdist: no lock."""
+    uid = os.environ.get("PYTEST_XDIST_TESTRUNUID")
+    if not uid:
+        yield
+        return
+    base = os.path.join(tempfile.gettempdir(), f"palpha-cores-{uid}")
+    with open(base + ".gate", "a") as gate, open(base + ".lock", "a") as lock:
+        fcntl.flock(gate, fcntl.LOCK_EX)
+        try:
+            fcntl.flock(lock, fcntl.LOCK_EX if nprocs > 1 else fcntl.LOCK_SH)
+        finally:
+            fcntl.flock(gate, fcntl.LOCK_UN)
+        try:
+            yield
+        finally:
+            fcntl.flock(lock, fcntl.LOCK_UN)
+
+
+def _on_cores(fn):
+    if getattr(fn, "_palpha_on_cores", False):   # this module imported twice: wrap once
+        return fn                                  # (a nested lock would wait for itself)
+
+    @functools.wraps(fn)
+    def wrapped(*args, nprocs=1, **kwargs):
+        with cores(nprocs):
+            return fn(*args, nprocs=nprocs, **kwargs)
+    wrapped._palpha_on_cores = True
+    return wrapped
+
+
+# the LAMMPS runs of the tests that do not go through Lammps.run
+compaction.run = _on_cores(compaction.run)
+compaction.run_ringing = _on_cores(compaction.run_ringing)
 
 
 class Lammps:
@@ -40,7 +88,8 @@ class Lammps:
             fh.write(text)
         cite_args = ["-cite", "cite.txt"] if cite else ["-nocite"]
         cmd = compaction.lmp_command(nprocs) + ["-in", name, *cite_args, "-log", "log.lammps", *args]
-        p = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=timeout, env=self.env)
+        with cores(nprocs):
+            p = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=timeout, env=self.env)
         return p.returncode, p.stdout + p.stderr
 
 
@@ -140,7 +189,8 @@ def thermo_rows(log):
             continue
         if line.startswith("Loop"):
             on = False
-        if on:
+        # (LAMMPS prints warnings where they happen, inside a table too)
+        if on and not line.startswith("WARNING"):
             rows.append([float(x) for x in line.split()])
     return np.array(rows)
 
@@ -165,14 +215,127 @@ def last_thermo(log, keys):
     return rows
 
 
+# ---- parallel runs (pytest-xdist) ---------------------------------------------------
+# tools/run_tests.sh runs this suite on 2 workers with `-n 2 --dist loadgroup`
+# (doc/testing.md, "Run time"). A module-scoped fixture (a set of runs shared by
+# the tests of one module) would be computed once per worker that gets one of its
+# tests: every test that uses one is put into one xdist group per module, so that
+# one worker runs them all and the fixture runs once. Other tests are spread freely,
+# and so are those whose module fixture costs nothing (CHEAP_MODULE_FIXTURES: one
+# group would hold most of their module and leave the other worker idle at the end).
+CHEAP_MODULE_FIXTURES = {
+    ("test_damage", "mat"): "writes a material file",
+}
+
+
+def pytest_collection_modifyitems(config, items):
+    if TIER == 2 and os.environ.get("PALPHA_TIER2_ALL") != "1":
+        _select_tier2(config, items)
+    for item in items:
+        info = getattr(item, "_fixtureinfo", None)
+        if info is None:
+            continue
+        module = item.module.__name__
+        if any(defs and defs[-1].scope == "module" and (module, name) not in CHEAP_MODULE_FIXTURES
+               for name, defs in info.name2fixturedefs.items()):
+            item.add_marker(pytest.mark.xdist_group(module))
+
+
+# ---- the tier-2 selection --------------------------------------------------------
+# Tier 1 runs the whole suite. Tier 2 runs what only tier 2 can show, the KOKKOS build
+# and Open MPI ranks, and a representative subset of the physics that proves the plugin
+# built against this LAMMPS (another compiler, flags and MPI) computes the same physics;
+# the rest is deselected (not skipped; the header names the count). Each entry: a file,
+# or file::test (every parameter), or file::test[id], and why tier 2 runs it.
+# PALPHA_TIER2_ALL=1 runs the whole suite on tier 2 (doc/testing.md, "Run time").
+TIER2 = {
+    # only tier 2 has them
+    "test_tier2_kokkos.py": "the KOKKOS build: -sf kk against the plain styles",
+    "test_parallel_restart.py": "Open MPI: 1/2/4 ranks, newton on/off, both closures; restart files of this build",
+    "test_accuracy.py::test_ranks_agree_with_both_options[off]": "Open MPI ranks: correction + Balsara pre-pass, newton off",
+    "test_strength.py::test_ranks_agree_with_strength": "Open MPI ranks: stress fields through ghosts",
+    "test_damage.py::test_ranks_and_restart": "Open MPI ranks and restart: flaw records, both growth laws",
+    "test_fragments.py::test_catalogue_independent_of_ranks": "Open MPI ranks: the fragment search across ranks",
+    "test_variable_h.py::test_ranks_agree_to_round_off": "Open MPI ranks: per-atom h (size list, h to ghosts)",
+    "test_variable_h.py::test_no_pair_is_missed[2]": "Open MPI ranks: the rebuild trigger against a brute-force count",
+    "test_sedov.py::test_summation_ranks_agree[variable]": "Open MPI ranks: density summation's reverse communication",
+    "test_compaction_front.py::test_ranks_agree_and_the_keywords_act[off]": "Open MPI ranks: split stiffness, newton off",
+    "test_hardening.py::test_rejected_eos_state_is_contained_to_its_atom": "Open MPI ranks: an invalid state stops the run",
+    "test_hardening_solid.py::test_flaws_are_rank_independent_after_reset_atoms_sort": "Open MPI ranks: IDs and flaws after reset_atoms",
+    "test_hardening_solid.py::test_fix_deform_under_the_adaptive_step_is_refused": "this LAMMPS' fix deform style name",
+    "test_hardening_solid.py::test_courant_step_at_rest_uses_the_fastest_wave": "the time step from the fastest wave (c_L)",
+    # the physics, one case each
+    "test_compaction.py::test_other_closures_within_one_percent[rate]": "compaction: the 1 % band against Rankine-Hugoniot",
+    "test_conservation.py": "conservation: mass, momentum, second-order energy",
+    "test_strength.py::test_elastic_wave_speed_and_amplitude[fixed]": "strength: the elastic wave's speed and amplitude",
+    "test_damage.py::test_damage_history_matches_grady_kipp_update": "damage: the Grady-Kipp update step by step",
+    "test_variable_h.py::test_h_follows_the_density_law": "variable h: the geometric and the discrete law",
+    "test_bad_input.py::test_error_names_the_problem[unknown material]": "bad input: an error message of the plugin",
+    "test_bad_input.py::test_bad_material_values_name_the_parameter[nan]": "bad input: a material value",
+}
+
+
+def _tier2_reason(item):
+    file = os.path.basename(str(item.path))
+    name = item.name
+    for key in (file, f"{file}::{name}", f"{file}::{name.split('[')[0]}"):
+        if key in TIER2:
+            return TIER2[key]
+    return None
+
+
+def _select_tier2(config, items):
+    keep, drop, used = [], [], set()
+    for item in items:
+        reason = _tier2_reason(item)
+        (keep if reason else drop).append(item)
+        file = os.path.basename(str(item.path))
+        used.update({file, f"{file}::{item.name}", f"{file}::{item.name.split('[')[0]}"})
+    # a renamed test must not drop out of tier 2 unseen: every entry of a collected
+    # file must match (unless -k or -m narrowed the collection)
+    files = {os.path.basename(str(i.path)) for i in items}
+    unmatched = [k for k in TIER2 if k.split("::")[0] in files and k not in used]
+    if unmatched and not config.getoption("keyword") and not config.getoption("markexpr"):
+        raise pytest.UsageError(f"conftest.TIER2 names tests that were not collected: {unmatched}")
+    if drop:
+        config.hook.pytest_deselected(items=drop)
+        items[:] = keep
+
+
+def pytest_report_header(config):
+    if TIER == 2 and os.environ.get("PALPHA_TIER2_ALL") != "1":
+        return [f"tier 2: the selection of conftest.TIER2 ({len(TIER2)} entries; PALPHA_TIER2_ALL=1 runs all)"]
+    return [f"tier {TIER}: the whole suite"]
+
+
+# ---- skips fail the strict run ----------------------------------------------------
+# Counted from the reports themselves: under xdist the workers' reports reach the
+# controller through these hooks, and only the controller decides the exit status.
+_SKIPPED = []
+
+
+def pytest_runtest_logreport(report):
+    if report.skipped and not hasattr(report, "wasxfail"):
+        _SKIPPED.append(report.nodeid)
+
+
+def pytest_collectreport(report):
+    if report.skipped:
+        _SKIPPED.append(report.nodeid)
+
+
 def pytest_sessionfinish(session, exitstatus):
     """Under tools/run_tests.sh (PALPHA_STRICT=1) a skipped test counts as a
     failure: the setup installs every dependency, and the tier-specific files
     are selected by the script, so nothing may skip there. A user's plain
-    ``pytest unittest/lammps`` may skip the other tier's tests (with a reason)."""
-    if os.environ.get("PALPHA_STRICT") != "1":
+    ``pytest unittest/lammps`` may skip the other tier's tests (with a reason).
+    Under pytest-xdist this runs on the controller, which sees every worker's
+    skips; the workers leave the decision to it."""
+    if os.environ.get("PALPHA_STRICT") != "1" or hasattr(session.config, "workerinput"):
         return
     reporter = session.config.pluginmanager.get_plugin("terminalreporter")
-    if reporter is not None and reporter.stats.get("skipped") and exitstatus == 0:
-        print("\nconftest: tests were skipped under PALPHA_STRICT=1 (tools/run_tests.sh): failing the run")
+    skipped = bool(_SKIPPED) or bool(reporter is not None and reporter.stats.get("skipped"))
+    if skipped and session.exitstatus == 0:
+        print(f"\nconftest: {len(_SKIPPED)} test(s) were skipped under PALPHA_STRICT=1 "
+              "(tools/run_tests.sh): failing the run")
         session.exitstatus = 1

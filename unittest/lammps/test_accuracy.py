@@ -214,10 +214,10 @@ def test_ranks_agree_with_both_options(lammps, tmp_path, newton):
     ("artificial_stress 0.3", r"Illegal pair_style sph/tillotson/palpha artificial_stress command: missing argument"),
     ("artificial_stress -0.1 4", r"artificial_stress eps must be in \[0, 10\] \(0: off\), got -0.1"),
     ("artificial_stress 0.3 0", r"artificial_stress n must be an integer in \[1, 16\], got 0"),
-    ("artificial_stress 0.3 2.5", r"Expected integer parameter instead of '2.5'"),
-    ("correction maybe", r"Expected boolean parameter instead of 'maybe'"),
+    ("artificial_stress 0.3 2.5", r"keyword artificial_stress n: expected an integer, got '2.5'"),
+    ("correction maybe", r"keyword correction: expected yes or no, got 'maybe'"),
     ("correction", r"Illegal pair_style sph/tillotson/palpha correction command: missing argument"),
-    ("balsara 2", r"Expected boolean parameter instead of '2'"),
+    ("balsara 2", r"keyword balsara: expected yes or no, got '2'"),
 ])
 def test_bad_accuracy_keywords_are_named(lammps, tmp_path, args, pattern):
     al_material(tmp_path / "al.palpha")

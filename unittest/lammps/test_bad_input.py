@@ -30,7 +30,7 @@ CASES = {
                              r"Unknown pair_style sph/tillotson/palpha keyword: smoothing"),
     "unknown closure": (variant("porosity newton", "porosity implicit"),
                         r"unknown porosity closure 'implicit' \(allowed: newton, bisection, rate, none\)"),
-    "malformed tol": (variant("porosity newton", "porosity newton tol abc"), r"Expected floating point parameter instead of 'abc'"),
+    "malformed tol": (variant("porosity newton", "porosity newton tol abc"), r"Pair style sph/tillotson/palpha keyword tol: expected a number, got 'abc'"),
     "tol out of range": (variant("porosity newton", "porosity newton tol 0.5"), r"tol must be in \[1e-15, 1e-2\], got 0.5"),
     "missing keyword value": (variant("porosity newton", "porosity newton maxiter"), r"maxiter"),
     "too few materials": (variant("porous_aluminium porous_aluminium", "porous_aluminium"),

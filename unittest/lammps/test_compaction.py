@@ -99,7 +99,7 @@ def test_variable_h_within_one_percent(variable_runs):
     Measured (tier 1): shock +0.27 %, plateau -0.37 %, density -0.01 %,
     precursor -0.75 % (fixed h: +0.27, +0.53, +0.01, -0.72 %)."""
     res, _, log = variable_runs[1.0e-4]
-    assert "h variable (h_min 0 m, h_max 0.0002 m, h_init type)" in log
+    assert "h variable (h_min 2e-07 m, h_max 0.0002 m, h_init type)" in log    # h_min: the default 1e-3 h_max
     for key, err in res.errors().items():
         assert abs(err) < 0.01, (key, err, res.verdict())
     assert compaction.failed_solves(log) == 0

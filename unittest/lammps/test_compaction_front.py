@@ -145,3 +145,68 @@ def test_bad_front_keywords_are_named(lammps, tmp_path, args, pattern):
     rc, log = lammps.run(colliding(args) + "run 1\n", str(tmp_path))
     assert rc != 0, log[-1500:]
     assert re.search(pattern, log), log[-1500:]
+
+
+# -- partial compaction: where the keywords act (pair page, "Compaction fronts"; validation.md,
+# "Partial compaction"; bench/compaction_partial.py) --------------------------------------------
+
+PARTIAL_UP = 220.0       # Rankine-Hugoniot final alpha - 1 = 0.064 (alpha0 - 1): just above the threshold
+COMPACTED = 0.05         # COMPACTED_FRACTION of front_state (stiffness_split_kernel.h)
+
+
+def run_partial(workdir, popts, dx=2.0e-4, every=10):
+    """The example at PARTIAL_UP with alpha dumped every `every` steps; (analyse result, ids of
+    the target particles ever flagged compacted, their x at 3.5 us, the piston face)."""
+    import glob
+    import os
+    import subprocess
+    text = open(compaction.example_script()).read()
+    k = text.index("variable    snap index")
+    text = text[:k] + f"dump ah all custom {every} alpha.dump id type c_state[2]\n" + text[k:]
+    (workdir / "in.partial").write_text(text)
+    cmd = compaction.lmp_command(1) + ["-in", "in.partial", "-var", "dx", repr(dx), "-var", "up", repr(PARTIAL_UP),
+                                       "-var", "popts", popts, "-log", "log.lammps", "-nocite", "-screen", "none"]
+    p = subprocess.run(cmd, cwd=str(workdir), capture_output=True, text=True, env=compaction._lmp_env(), timeout=600)
+    assert p.returncode == 0, (p.stdout + p.stderr)[-3000:]
+    res = compaction.analyse(glob.glob(os.path.join(str(workdir), "profile.*.dump")), dx, piston_speed=PARTIAL_UP)
+    frames = compaction.read_frames(str(workdir / "alpha.dump"))
+    ids, target = frames[0]["id"], frames[0]["type"] == 1
+    amin = np.min([f["c_state[2]"] for f in frames], axis=0)
+    last = compaction.read_dump(str(workdir / "profile.3.5e-6.dump"))
+    order = np.argsort(last["id"])
+    x_end = last["x"][order][np.searchsorted(last["id"][order], ids)]
+    ever = target & (amin - 1.0 <= COMPACTED * (1.275 - 1.0) + 1e-12)
+    return res, x_end[ever], res.piston_face
+
+
+def test_partial_compaction_keywords_act_at_the_piston_face_only(tmp_path):
+    import lammps_palpha as lp
+    ref = lp.hugoniot(lp.load_material("porous.palpha", "porous_aluminium"), PARTIAL_UP).shock
+    # the scene of the statement: the Rankine-Hugoniot plateau keeps pores just above the threshold
+    assert 0.05 < (ref.alpha - 1.0) / 0.275 < 0.07, ref.alpha
+    out = {}
+    for name, popts in (("plain", ""), ("front", FRONT)):
+        d = tmp_path / name
+        d.mkdir()
+        out[name] = run_partial(d, popts)
+    dx = 2.0e-4
+    for name, (res, x_flagged, face) in out.items():
+        # no particle of the plateau or of the front is ever flagged compacted (alpha dumped every
+        # 10 steps): only the target's first layer (16 particles), crushed to alpha ~ 1 by the
+        # impulsive start of the piston, within 3 dx of its face
+        assert 0 < len(x_flagged) <= 16, (name, len(x_flagged))
+        assert np.all(x_flagged < face + 3.0 * dx), (name, x_flagged - face)
+        # the shock speed against Rankine-Hugoniot: within 1 % with either pair (measured +0.57 %
+        # standard, -0.24 % with both keywords)
+        assert abs(res.errors()["shock speed"]) < 0.01, (name, res.verdict())
+    plain, front = out["plain"][0], out["front"][0]
+    # what the split at the piston face changes (documented: at dx 0.2 mm shock -0.81 points,
+    # plateau of analyse -1.45 points; at 0.1 mm -0.28 and +1.28 points): bounds 1.2 and 2
+    # points, the measured shifts with a margin for platform round-off in the start-up at the
+    # face. These bounds do not tell a keyword acting in the plateau from one acting at the face
+    # (at 230 m/s, whose plateau is compacted, the shift is -0.92 points at 0.2 mm); the flag
+    # count above does (at 230 m/s: 32 flagged particles away from the face at 0.2 mm, 352 at 0.1)
+    ds = front.errors()["shock speed"] - plain.errors()["shock speed"]
+    dp = front.errors()["plateau pressure"] - plain.errors()["plateau pressure"]
+    assert abs(ds) < 0.012, (ds, plain.verdict(), front.verdict())
+    assert abs(dp) < 0.02, (dp, plain.verdict(), front.verdict())

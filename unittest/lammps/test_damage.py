@@ -306,7 +306,7 @@ BAD = [
     ("fix dmg all sph/damage seed 1 flaws 65", "flaws must be an integer in [1, 64]"),
     ("fix dmg all sph/damage seed 1 dlimit 0", "dlimit must be none or a number in (0, 1]"),
     ("fix dmg all sph/damage seed 1 dlimit 2", "dlimit must be none or a number in (0, 1]"),
-    ("fix dmg all sph/damage seed 1 porous maybe", "Expected boolean"),
+    ("fix dmg all sph/damage seed 1 porous maybe", "Fix sph/damage keyword porous: expected yes or no, got 'maybe'"),
     ("fix dmg all sph/damage seed 1 colour red", "Unknown fix sph/damage keyword: colour"),
     ("fix dmg all sph/damage seed 1 growth fast", "growth must be benz-asphaug or grady-kipp, got fast"),
     ("fix dmg all sph/damage seed 1 growth grady-kipp flaws 8", "flaws applies to growth benz-asphaug only"),

@@ -213,7 +213,8 @@ def test_binding_limit_reported_and_equals_courant_bound_at_rest(lammps, tmp_pat
     assert math.isclose(row["f_integrate[2]"], expect, rel_tol=1e-12), (row, expect)
     assert row["Dt"] == row["f_integrate[1]"] == row["f_integrate[2]"]
     assert row["f_integrate[3]"] == 0.0 and row["f_integrate[4]"] == 0.0    # no rho, e change at rest
-    assert row["f_integrate[6]"] == 1 and row["f_integrate[7]"] == 0         # signal binds, no atom
+    # signal binds; every atom has the same rate at rest: the smallest ID names it
+    assert row["f_integrate[6]"] == 1 and row["f_integrate[7]"] == 1
 
 
 def test_density_limit_binds_and_names_an_atom(lammps, tmp_path):

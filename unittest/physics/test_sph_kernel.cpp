@@ -183,6 +183,25 @@ TEST(SphStep, LimitsAndAbsentLimits)
   EXPECT_EQ(state_defect(2000.0, 0.0, bad, x, nullptr, nullptr), STATE_X);
   EXPECT_EQ(state_defect(2000.0, 0.0, x, bad, nullptr, nullptr), STATE_V);
   EXPECT_EQ(state_defect(2000.0, 0.0, x, x, &anan, &ap), STATE_ALPHA);
+  // the Newtonian bounds: |v| <= c (also a component whose square overflows), |e| <= c^2
+  const double c = 299792458.0;
+  const double vc[3] = {0.6 * c, 0.0, 0.79 * c}, vfast[3] = {0.6 * c, 0.0, 0.81 * c}, vbig[3] = {1e200, 0, 0};
+  EXPECT_EQ(state_defect(2000.0, 0.0, x, vc, nullptr, nullptr), STATE_OK);
+  EXPECT_EQ(state_defect(2000.0, 0.0, x, vfast, nullptr, nullptr), STATE_V);
+  EXPECT_EQ(state_defect(2000.0, 0.0, x, vbig, nullptr, nullptr), STATE_V);
+  EXPECT_EQ(state_defect(2000.0, -0.99 * c * c, x, x, nullptr, nullptr), STATE_OK);
+  EXPECT_EQ(state_defect(2000.0, 1.01 * c * c, x, x, nullptr, nullptr), STATE_E);
+  // deviatoric stress: each component within rho c^2, finite
+  double S[6] = {1e12, -1e12, 0.0, 3e11, 0.0, -2e11};
+  EXPECT_EQ(stress_defect(S, 2000.0), -1);
+  S[4] = -1.01 * 2000.0 * c * c;
+  EXPECT_EQ(stress_defect(S, 2000.0), 4);
+  S[4] = 0.0;
+  S[0] = 1e300;
+  EXPECT_EQ(stress_defect(S, 2000.0), 0);
+  S[0] = 0.0;
+  S[5] = NAN;
+  EXPECT_EQ(stress_defect(S, 2000.0), 5);
 }
 
 // Balsara switch: the formula written out, and its two limits

@@ -33,6 +33,7 @@
 #include "neigh_list.h"
 #include "neighbor.h"
 #include "pair.h"
+#include "palpha_args.h"
 #include "update.h"
 #include "utils.h"
 
@@ -56,7 +57,8 @@ ComputeSPHFragments::ComputeSPHFragments(LAMMPS *lmp, int narg, char **arg) :
   while (iarg < narg) {
     if (iarg + 1 >= narg)
       utils::missing_cmd_args(FLERR, std::string("compute sph/fragments ") + arg[iarg], error);
-    const double v = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+    const bool known = strcmp(arg[iarg], "damage") == 0 || strcmp(arg[iarg], "link") == 0;
+    const double v = known ? palpha_args::number(FLERR, lmp, "Compute sph/fragments", arg[iarg], arg[iarg + 1]) : 0.0;
     if (strcmp(arg[iarg], "damage") == 0) {
       if (!(v > 0.0 && v <= 1.0))
         error->all(FLERR, "Compute sph/fragments keyword damage must be in (0, 1], got {}", arg[iarg + 1]);

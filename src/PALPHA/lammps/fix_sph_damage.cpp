@@ -26,6 +26,7 @@
 #include "memory.h"
 #include "modify.h"
 #include "pair.h"
+#include "palpha_args.h"
 #include "update.h"
 #include "utils.h"
 
@@ -65,12 +66,12 @@ FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
     if (iarg + 1 >= narg) utils::missing_cmd_args(FLERR, std::string("fix sph/damage ") + arg[iarg], error);
     const char *val = arg[iarg + 1];
     if (strcmp(arg[iarg], "seed") == 0) {
-      const bigint s = utils::bnumeric(FLERR, val, false, lmp);
+      const bigint s = palpha_args::big_integer(FLERR, lmp, "Fix sph/damage", "seed", val);
       if (s <= 0) error->all(FLERR, "Fix sph/damage keyword seed must be a positive integer, got {}", val);
       seed = static_cast<unsigned long long>(s);
       have_seed = true;
     } else if (strcmp(arg[iarg], "flaws") == 0) {
-      nflaw = utils::inumeric(FLERR, val, false, lmp);
+      nflaw = palpha_args::integer(FLERR, lmp, "Fix sph/damage", "flaws", val);
       if (nflaw < 1 || nflaw > NFLAW_MAX)
         error->all(FLERR, "Fix sph/damage keyword flaws must be an integer in [1, {}], got {}", NFLAW_MAX, val);
       have_flaws = true;
@@ -83,12 +84,12 @@ FixSPHDamage::FixSPHDamage(LAMMPS *lmp, int narg, char **arg) :
         error->all(FLERR, "Fix sph/damage keyword growth must be benz-asphaug or grady-kipp, got {}",
                    palpha::io::clip(val));
     } else if (strcmp(arg[iarg], "porous") == 0) {
-      porous_on = utils::logical(FLERR, val, false, lmp);
+      porous_on = palpha_args::logical(FLERR, lmp, "Fix sph/damage", "porous", val);
     } else if (strcmp(arg[iarg], "dlimit") == 0) {
       if (strcmp(val, "none") == 0)
         dlimit = 0.0;
       else {
-        dlimit = utils::numeric(FLERR, val, false, lmp);
+        dlimit = palpha_args::number(FLERR, lmp, "Fix sph/damage", "dlimit", val);
         if (!(dlimit > 0.0 && dlimit <= 1.0))
           error->all(FLERR, "Fix sph/damage keyword dlimit must be none or a number in (0, 1], got {}", val);
       }

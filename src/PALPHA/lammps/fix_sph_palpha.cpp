@@ -28,6 +28,7 @@
 #include "neighbor.h"
 #include "output.h"
 #include "pair.h"
+#include "palpha_args.h"
 #include "update.h"
 #include "utils.h"
 
@@ -133,6 +134,12 @@ FixSPHPalpha::FixSPHPalpha(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), binding(BIND_FIXED), total_solve(0.0), total_fail(0.0), run_fail(0.0),
     warned(0), pinfo(nullptr), damage(nullptr), pair_seen(nullptr)
 {
+  rate_alpha_tag = 0.0;
+  over_steps = over_max = over_first = 0.0;
+  dt_first = 0.0;
+  warned_dt = 0;
+  dropped[0] = dropped[1] = 0.0;
+  damaged_seen = 0.0;
   time_integrate = 1;
   restart_peratom = 1;
   nevery = 1;
@@ -166,10 +173,7 @@ FixSPHPalpha::FixSPHPalpha(LAMMPS *lmp, int narg, char **arg) :
   int iarg = 3;
   auto positive = [&](const char *key) {
     if (iarg + 1 >= narg) utils::missing_cmd_args(FLERR, std::string("fix sph/palpha ") + key, error);
-    if (strlen(arg[iarg + 1]) > 64)
-      error->all(FLERR, "Fix sph/palpha keyword {}: expected a number, got '{}'", key,
-                 palpha::io::clip(arg[iarg + 1]));
-    const double v = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+    const double v = palpha_args::number(FLERR, lmp, "Fix sph/palpha", key, arg[iarg + 1]);
     if (!(v > 0.0))
       error->all(FLERR, "Fix sph/palpha keyword {} must be > 0, got {}", key, arg[iarg + 1]);
     return v;
@@ -177,7 +181,7 @@ FixSPHPalpha::FixSPHPalpha(LAMMPS *lmp, int narg, char **arg) :
   while (iarg < narg) {
     if (strcmp(arg[iarg], "adapt") == 0) {
       if (iarg + 1 >= narg) utils::missing_cmd_args(FLERR, "fix sph/palpha adapt", error);
-      adapt = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      adapt = palpha_args::logical(FLERR, lmp, "Fix sph/palpha", "adapt", arg[iarg + 1]);
     } else if (strcmp(arg[iarg], "cfl") == 0) {
       cfl = positive("cfl");
       if (cfl > 1.0) error->all(FLERR, "Fix sph/palpha keyword cfl must be in (0, 1], got {}", cfl);
@@ -335,6 +339,8 @@ void FixSPHPalpha::init()
   }
   auto dfixes = modify->get_fix_by_style(palpha_glue::DAMAGE_STYLE);
   damage = dfixes.empty() ? nullptr : dynamic_cast<FixSPHDamage *>(dfixes.front());
+  if (adapt) refuse_fixed_step_fixes();
+  report_dropped_state();
   refresh_custom();
   if (hvar_) {
     if (!atom->radius_flag)
@@ -359,6 +365,67 @@ void FixSPHPalpha::init()
   }
   // a state set by hand (set, Python) is checked before any force sees it
   scan_state();
+}
+
+/* ----------------------------------------------------------------------
+   LAMMPS fixes that assume the time step of init: fix deform moves the box
+   by (steps since the run began) times the current dt, so a step that
+   changes every step gives another strain rate in simulated time than
+   asked for (the box is off by the ratio of the current dt to the mean
+   one); a second time-step controller fights this one. fix move refuses a
+   new step itself (reset_dt).
+------------------------------------------------------------------------- */
+
+void FixSPHPalpha::refuse_fixed_step_fixes()
+{
+  for (auto &f : modify->get_fix_list()) {
+    if (f == this) continue;
+    if (utils::strmatch(f->style, "^deform"))
+      error->all(FLERR,
+                 "Fix sph/palpha adapt yes changes the time step every step, but fix {} ({}) moves the box by "
+                 "step count with the time step of the run's start: the strain rate in simulated time would "
+                 "not be the one asked for. Use 'fix {} ... adapt no' with a fixed 'timestep' (below the "
+                 "Courant limit: thermo keyword f_{}[2], or run 0 with adapt yes to see it)",
+                 f->id, f->style, id, id);
+    if (utils::strmatch(f->style, "^dt/reset") || utils::strmatch(f->style, "^smd/adjust_dt"))
+      error->all(FLERR,
+                 "Fix sph/palpha adapt yes sets the time step itself; fix {} ({}) would set it too. Remove one of "
+                 "them, or use 'fix {} ... adapt no'",
+                 f->id, f->style, id);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   state a restart file held that the current pair settings do not use
+   (counted by unpack_restart), and damage that a removed fix sph/damage
+   leaves behind: said once, at the next init
+------------------------------------------------------------------------- */
+
+void FixSPHPalpha::report_dropped_state()
+{
+  double all[2] = {0.0, 0.0};
+  MPI_Allreduce(dropped, all, 2, MPI_DOUBLE, MPI_SUM, world);
+  dropped[0] = dropped[1] = 0.0;
+  if (comm->me == 0) {
+    if (all[0] > 0.0)
+      error->warning(FLERR,
+                     "Fix sph/palpha: the restart file holds a deviatoric stress or plastic strain for {:.0f} atoms, "
+                     "but the pair style has strength no: they are dropped and these atoms start this run "
+                     "unstressed (pair_style ... strength yes keeps them)",
+                     all[0]);
+    if (all[1] > 0.0)
+      error->warning(FLERR,
+                     "Fix sph/palpha: the restart file holds a distension alpha > 1 for {:.0f} atoms, but the pair "
+                     "style has porosity none: their porosity is dropped (the matrix density is their bulk density)",
+                     all[1]);
+    if (!damage && damaged_seen > 0.0)
+      error->warning(FLERR,
+                     "Fix sph/palpha: fix sph/damage was removed, and with it the damage of {:.0f} atoms: they are "
+                     "intact from now on (pressure and deviator no longer scaled by damage; compute "
+                     "sph/palpha/atom damage reports 0). Keep the fix to keep the damage",
+                     damaged_seen);
+  }
+  if (!damage) damaged_seen = 0.0;
 }
 
 /* ----------------------------------------------------------------------
@@ -431,15 +498,32 @@ void FixSPHPalpha::post_integrate()
   refresh_custom();
   double **x = atom->x;
   const int nlocal = atom->nlocal;
-  double dmax = 0.0;
+  const palpha_glue::PairInfo *pi = info();
+  const int dim = domain->dimension;
+  double dmax = 0.0, floor_tag = -palpha::P_HUGE;    // (minus the smallest ID of an atom held at h_min)
   for (int i = 0; i < nlocal; ++i) {
     set_h(i, !(arr[HK][i] > 0.0));    // (an atom added in this run gets its initial h)
     const double d = palpha::neighbour_drift(x[i][0] - arr[XB][i], x[i][1] - arr[YB][i], x[i][2] - arr[ZB][i],
                                              arr[H][i], arr[HB][i]);
     if (d > dmax) dmax = d;    // (NaN: left to the state check, which names the atom)
+    if (!(warned_dt & 4) && arr[RHO][i] >= palpha::RHO_TINY &&
+        arr[HK][i] / palpha::dim_root(dim, arr[RHO][i]) < pi->h_min)
+      floor_tag = std::max(floor_tag, -static_cast<double>(atom->tag[i]));
   }
-  double all = 0.0;
-  MPI_Allreduce(&dmax, &all, 1, MPI_DOUBLE, MPI_MAX, world);
+  double mine[2] = {dmax, floor_tag}, both[2];
+  MPI_Allreduce(mine, both, 2, MPI_DOUBLE, MPI_MAX, world);
+  const double all = both[0];
+  if (both[1] > -palpha::P_HUGE) {
+    // h would leave its band at the bottom: the atom is compressed beyond any
+    // shock of the model, or its mass does not match its density
+    warned_dt |= 4;
+    if (comm->me == 0)
+      error->warning(FLERR,
+                     "Fix sph/palpha: the h of atom {} (and maybe others) is held at h_min {:g} m at step {}: its "
+                     "density asks for a smaller h (a collapsing h under density summation, or a mass that does "
+                     "not match the density); this is reported once per run",
+                     static_cast<bigint>(-both[1]), pi->h_min, update->ntimestep);
+  }
   // the images across periodic boundaries move with the box (fix deform):
   // bound their shift by the change of the box corners and tilts, times the
   // number of periods an image can lie away (more than one when the ghost
@@ -536,12 +620,17 @@ void FixSPHPalpha::init_atom(int i)
   if (active[ALPHA_T]) arr[ALPHA_T][i] = arr[ALPHA_P_T][i] = a0;
 }
 
+namespace {
+const char *limit_name(int which);
+}
+
 /* ---------------------------------------------------------------------- */
 
 void FixSPHPalpha::setup(int /*vflag*/)
 {
   refresh_custom();
   warned = 0;
+  warned_dt = 0;
   run_fail = stats.nfail;    // the setup evaluation belongs to this run
   // A first run takes its step from the setup evaluation; a continued run
   // (restart, or a second `run`) keeps the step it had, so that it stays on
@@ -555,7 +644,19 @@ void FixSPHPalpha::setup(int /*vflag*/)
   rate_alpha_max = 0.0;
   const double dt = compute_dt();
   // (an empty scene has no trajectory to continue: it takes its step too)
-  if (adapt && (any || atom->natoms == 0)) apply_dt(dt);
+  if (adapt && (any || atom->natoms == 0)) {
+    apply_dt(dt);
+  } else if (adapt && dt < 0.5 * update->dt) {
+    // the state was changed between runs (set, velocity, displace_atoms):
+    // the step kept would be unstable for it. (An unchanged state gives the
+    // step of the uninterrupted run up to round-off, far above the half.)
+    if (comm->me == 0)
+      utils::logmesg(lmp, "Fix sph/palpha: the state needs a time step of {:.6g} (the {} limit), less than half the "
+                          "step {:.6g} the last run ended with: this run starts with the new step\n",
+                     dt, limit_name(binding), update->dt);
+    apply_dt(dt);
+  }
+  if (!(dt_first > 0.0)) dt_first = update->dt;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -626,7 +727,7 @@ void FixSPHPalpha::final_integrate()
   const double *drho = arr[DRHO], *de = arr[DE];
   const palpha_glue::PairInfo *pi = info();
   const double *dmg = damage ? damage->acting() : nullptr;    // the yield of damaged material
-  double ramax = 0.0;
+  double ramax = 0.0, atag = 0.0;
   // density summation: rho is that of the positions x_{n+1} (the pair summed
   // it in this step's force evaluation); the corrector would only move it off
   const bool rho_corrector = !pi->density_sum;
@@ -648,7 +749,8 @@ void FixSPHPalpha::final_integrate()
     dec[i] = de[i];
 
     if (layout_ == IMPLICIT_LAYOUT) {
-      ramax = std::max(ramax, std::fabs(arr[ALPHA_T][i] - arr[ALPHA][i]));
+      const double da = std::fabs(arr[ALPHA_T][i] - arr[ALPHA][i]);
+      if (da > ramax) ramax = da, atag = static_cast<double>(atom->tag[i]);
       arr[ALPHA][i] = arr[ALPHA_T][i];
       arr[ALPHA_P][i] = arr[ALPHA_P_T][i];
       arr[RHO_S][i] = arr[RHO_S_T][i];
@@ -659,7 +761,7 @@ void FixSPHPalpha::final_integrate()
             palpha::alpha_rate_step(m, arr[ALPHA][i], arr[ALPHA_P][i], arr[RHO_N][i],
                                     arr[E_N][i], rdot, edot, dt, pi->rate_dalpha, pi->rate_substeps);
         const double da = s.alpha - arr[ALPHA][i];
-        ramax = std::max(ramax, std::fabs(da));
+        if (std::fabs(da) > ramax) ramax = std::fabs(da), atag = static_cast<double>(atom->tag[i]);
         arr[DALPHA][i] = dt > 0.0 ? da / dt : 0.0;
         arr[ALPHA][i] = s.alpha;
         arr[ALPHA_P][i] = s.alpha_p;
@@ -696,6 +798,7 @@ void FixSPHPalpha::final_integrate()
     }
   }
   rate_alpha_max = dt > 0.0 ? ramax / dt : 0.0;
+  rate_alpha_tag = atag;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -710,6 +813,20 @@ void FixSPHPalpha::end_of_step()
 // The failures of the run, reported once, summed over ranks.
 void FixSPHPalpha::post_run()
 {
+  if (over_steps > 0.0 && comm->me == 0)
+    error->warning(FLERR,
+                   "Fix sph/palpha adapt no: the fixed time step {:.6g} exceeded the Courant limit (at Courant number "
+                   "1) in {:.0f} steps of this run, first at step {:.0f}, by up to {:.3g} times: the integration may "
+                   "be unstable. Use a smaller timestep",
+                   update->dt, over_steps, over_first, over_max);
+  over_steps = over_max = over_first = 0.0;
+  if (damage) {
+    const double *D = damage->acting();
+    double n = 0.0;
+    if (D)
+      for (int i = 0; i < atom->nlocal; ++i) n += D[i] > 0.0 ? 1.0 : 0.0;
+    MPI_Allreduce(&n, &damaged_seen, 1, MPI_DOUBLE, MPI_SUM, world);
+  }
   double all = 0.0;
   MPI_Allreduce(&run_fail, &all, 1, MPI_DOUBLE, MPI_SUM, world);
   if (all > 0.0 && comm->me == 0)
@@ -773,17 +890,21 @@ void FixSPHPalpha::scan_state()
   double lim_rho = big, lim_e = big;
   tagint tag_rho = 0, tag_e = 0;
   double bad = big;    // smallest ID with an invalid state (as a double: exact below 2^53)
-  int bad_what = 0, bad_i = -1;
+  int bad_what = 0, bad_i = -1, bad_comp = 0;
 
   for (int i = 0; i < nlocal; ++i) {
     if (!(mask[i] & groupbit)) continue;
     int what = palpha::state_defect(rho[i], e[i], x[i], v[i], alpha ? alpha + i : nullptr,
                                     alpha_p ? alpha_p + i : nullptr);
-    if (what == palpha::STATE_OK && strength_ &&
-        !palpha::p_isfinite(arr[S_XX][i] + arr[S_YY][i] + arr[S_ZZ][i] + arr[S_XY][i] + arr[S_XZ][i] + arr[S_YZ][i]))
-      what = palpha::STATE_ALPHA + 1;    // the deviatoric stress
+    int comp = 0;
+    if (what == palpha::STATE_OK && strength_) {
+      const double S6[6] = {arr[S_XX][i], arr[S_YY][i], arr[S_ZZ][i], arr[S_XY][i], arr[S_XZ][i], arr[S_YZ][i]};
+      comp = palpha::stress_defect(S6, rho[i]);
+      if (comp >= 0) what = palpha::STATE_S;
+    }
     if (what != palpha::STATE_OK) {
-      if (static_cast<double>(tag[i]) < bad) bad = static_cast<double>(tag[i]), bad_what = what, bad_i = i;
+      if (static_cast<double>(tag[i]) < bad)
+        bad = static_cast<double>(tag[i]), bad_what = what, bad_i = i, bad_comp = comp;
       continue;
     }
     const double dr = palpha::density_step(frac_rho, rho[i], drho[i]);
@@ -802,28 +923,39 @@ void FixSPHPalpha::scan_state()
     // the owner of the offending atom tells the others what is wrong with it
     int owner = (bad == all[NLIMIT]) ? comm->me : -1, root;
     MPI_Allreduce(&owner, &root, 1, MPI_INT, MPI_MAX, world);
-    double info3[3] = {0.0, 0.0, 0.0};
+    double info[5] = {0.0, 0.0, 0.0, 0.0, 0.0};
     if (comm->me == root) {
       const int i = bad_i;
-      const double vals[] = {0.0, rho[i], e[i], x[i][0] + x[i][1] + x[i][2], v[i][0] + v[i][1] + v[i][2],
+      const double vmag = std::sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
+      const double vals[] = {0.0, rho[i], e[i], x[i][0] + x[i][1] + x[i][2], vmag,
                              alpha ? alpha[i] + alpha_p[i] : 0.0,
-                             strength_ ? arr[S_XX][i] + arr[S_YY][i] + arr[S_ZZ][i] + arr[S_XY][i] + arr[S_XZ][i] + arr[S_YZ][i] : 0.0};
-      info3[0] = bad_what;
-      info3[1] = vals[bad_what];
-      info3[2] = type[i];
+                             strength_ ? arr[S_XX + bad_comp][i] : 0.0};
+      info[0] = bad_what;
+      info[1] = vals[bad_what];
+      info[2] = type[i];
+      info[3] = bad_comp;
+      info[4] = rho[i];
     }
-    MPI_Bcast(info3, 3, MPI_DOUBLE, root, world);
-    const char *names[] = {"", "density rho", "specific energy e", "position", "velocity", "distension alpha",
+    MPI_Bcast(info, 5, MPI_DOUBLE, root, world);
+    const char *names[] = {"", "density rho", "specific energy e", "position", "speed |v|", "distension alpha",
                            "deviatoric stress"};
-    const int w = static_cast<int>(info3[0]);
+    const char *comps[] = {"sxx", "syy", "szz", "sxy", "sxz", "syz"};
+    const int w = static_cast<int>(info[0]);
+    std::string what = names[w], bound = " (must be finite)";
+    if (w == palpha::STATE_RHO) bound = " (must be finite and >= 1e-100 kg/m^3)";
+    if (w == palpha::STATE_E) bound = fmt::format(" (|e| must be <= c^2 = {:.6g} J/kg: a Newtonian model)", palpha::C_LIGHT2);
+    if (w == palpha::STATE_V) bound = fmt::format(" (must be <= c = {:.9g} m/s: a Newtonian model)", palpha::C_LIGHT);
+    if (w == palpha::STATE_S) {
+      what = fmt::format("deviatoric stress {} (d_palpha_{})", comps[static_cast<int>(info[3])], comps[static_cast<int>(info[3])]);
+      bound = fmt::format(" (each component must be finite with |S_ij| <= rho c^2 = {:.6g} Pa)", info[4] * palpha::C_LIGHT2);
+    }
     error->all(FLERR,
                "Fix sph/palpha: atom {} (type {}) has an invalid state at step {}: {} = {:.6g}{}. "
                "The run stops here: such a state has no pressure and would spread to its "
                "neighbours (a time step too large for the scene, see cfl/drho/de/adapt, or a state "
                "set by hand)",
-               static_cast<bigint>(all[NLIMIT]), static_cast<int>(info3[2]), update->ntimestep,
-               names[w], info3[1],
-               w == palpha::STATE_RHO ? " (must be finite and >= 1e-100 kg/m^3)" : " (must be finite)");
+               static_cast<bigint>(all[NLIMIT]), static_cast<int>(info[2]), update->ntimestep,
+               what, info[1], bound);
   }
   if (all[NLIMIT + 1] < big && !warned) {
     warned = 1;
@@ -836,14 +968,44 @@ void FixSPHPalpha::scan_state()
   }
   for (int k = 0; k < NLIMIT; ++k) limit[k] = all[k];
 
-  // the atoms that set the rho and e limits (smallest ID on a tie)
-  double cand[2] = {(tag_rho && lim_rho == all[LIM_RHO]) ? static_cast<double>(tag_rho) : big,
-                    (tag_e && lim_e == all[LIM_E]) ? static_cast<double>(tag_e) : big};
-  double who[2];
-  MPI_Allreduce(cand, who, 2, MPI_DOUBLE, MPI_MIN, world);
-  limit_tag[LIM_SIGNAL] = limit_tag[LIM_ALPHA] = 0.0;
-  limit_tag[LIM_RHO] = who[0] < big ? who[0] : 0.0;
-  limit_tag[LIM_E] = who[1] < big ? who[1] : 0.0;
+  // the atoms that set the limits (smallest ID on a tie)
+  const double sig_tag = *pi->signal_tag;
+  double cand[NLIMIT] = {(sig_tag > 0.0 && local[LIM_SIGNAL] == all[LIM_SIGNAL]) ? sig_tag : big,
+                         (tag_rho && lim_rho == all[LIM_RHO]) ? static_cast<double>(tag_rho) : big,
+                         (tag_e && lim_e == all[LIM_E]) ? static_cast<double>(tag_e) : big,
+                         (rate_alpha_tag > 0.0 && local[LIM_ALPHA] == all[LIM_ALPHA]) ? rate_alpha_tag : big};
+  double who[NLIMIT];
+  MPI_Allreduce(cand, who, NLIMIT, MPI_DOUBLE, MPI_MIN, world);
+  for (int k = 0; k < NLIMIT; ++k) limit_tag[k] = (all[k] < big && who[k] < big) ? who[k] : 0.0;
+}
+
+namespace {
+const char *limit_name(int which)
+{
+  switch (which) {
+    case FixSPHPalpha::BIND_SIGNAL: return "signal (Courant)";
+    case FixSPHPalpha::BIND_RHO: return "density change";
+    case FixSPHPalpha::BIND_E: return "energy change";
+    case FixSPHPalpha::BIND_ALPHA: return "distension change";
+    case FixSPHPalpha::BIND_DAMAGE: return "damage growth (fix sph/damage dlimit)";
+    case FixSPHPalpha::BIND_DTMAX: return "dtmax";
+    default: return "fixed";
+  }
+}
+// how a message names the atom behind a limit
+std::string atom_of(double tag)
+{
+  return tag > 0.0 ? fmt::format("atom {}", static_cast<bigint>(tag)) : std::string("no single atom");
+}
+// below this fraction of the run's first step, a step is reported as collapsed
+constexpr double DT_COLLAPSE = 1.0e-3;
+}    // namespace
+
+// the atom that sets a binding limit (0: none known)
+double FixSPHPalpha::binding_tag(int which) const
+{
+  if (which >= BIND_SIGNAL && which <= BIND_ALPHA) return limit_tag[which - BIND_SIGNAL];
+  return 0.0;
 }
 
 double FixSPHPalpha::compute_dt()
@@ -857,6 +1019,24 @@ double FixSPHPalpha::compute_dt()
   if (dt_max > 0.0 && dt_max <= dt) dt = dt_max, which = BIND_DTMAX;
   if (!adapt) {
     binding = BIND_FIXED;
+    // a fixed step above the Courant limit at Courant number 1 (cfl 1) diverges:
+    // said once per run, with the atom that sets the limit
+    // (at the start of a run at once; during a run counted and said at its end,
+    // so that thermo output stays a table)
+    const double courant = limit[LIM_SIGNAL] < palpha::P_HUGE ? limit[LIM_SIGNAL] / cfl : palpha::P_HUGE;
+    if (update->dt > courant) {
+      if (update->setupflag) {
+        if (comm->me == 0)
+          error->warning(FLERR,
+                         "Fix sph/palpha adapt no: the fixed time step {:.6g} exceeds the Courant limit {:.6g} (at "
+                         "Courant number 1; {}) at step {}: the integration may be unstable. Use a smaller timestep",
+                         update->dt, courant, atom_of(limit_tag[LIM_SIGNAL]), update->ntimestep);
+      } else {
+        if (over_steps == 0.0) over_first = static_cast<double>(update->ntimestep);
+        over_steps += 1.0;
+        over_max = std::max(over_max, update->dt / courant);
+      }
+    }
     return update->dt;
   }
   // a run of 0 steps (evaluation only) takes no step: nothing to limit
@@ -870,14 +1050,21 @@ double FixSPHPalpha::compute_dt()
                "speed, density or energy change (no atoms left, or all at rest with zero sound "
                "speed); set dtmax, or use adapt no",
                update->ntimestep);
+  const std::string who = atom_of(binding_tag(which));
   if (!(dt > 0.0))
-    error->all(FLERR, "Fix sph/palpha: time step {:.6g} from the {} limit at step {} is not positive",
-               dt, which == BIND_SIGNAL ? "signal" : which == BIND_RHO ? "density" : which == BIND_E ? "energy"
-                 : which == BIND_DAMAGE ? "damage" : "alpha",
-               update->ntimestep);
+    error->all(FLERR, "Fix sph/palpha: time step {:.6g} from the {} limit ({}) at step {} is not positive", dt,
+               limit_name(which), who, update->ntimestep);
   if (dt_min > 0.0 && dt < dt_min)
-    error->all(FLERR, "Fix sph/palpha: time step {:.6g} fell below dtmin {:.6g} at step {}", dt,
-               dt_min, update->ntimestep);
+    error->all(FLERR, "Fix sph/palpha: time step {:.6g} fell below dtmin {:.6g} at step {}: the {} limit binds ({})",
+               dt, dt_min, update->ntimestep, limit_name(which), who);
+  if (dt_first > 0.0 && dt < DT_COLLAPSE * dt_first && !(warned_dt & 1)) {
+    warned_dt |= 1;
+    if (comm->me == 0)
+      error->warning(FLERR,
+                     "Fix sph/palpha: the time step fell to {:.6g} at step {}, below {:g} of the step {:.6g} the "
+                     "fix started with: the {} limit binds ({}). The run will crawl; dtmin stops it instead",
+                     dt, update->ntimestep, DT_COLLAPSE, dt_first, limit_name(which), who);
+  }
   binding = which;
   return dt;
 }
@@ -885,7 +1072,7 @@ double FixSPHPalpha::compute_dt()
 /* ----------------------------------------------------------------------
    global vector: 1 dt of the next step, 2-5 the signal, density, energy and
    alpha limits (0 when absent), 6 which one binds (Binding), 7 the atom ID
-   that sets the binding density or energy limit (0 otherwise), 8 the
+   that sets the binding signal, density, energy or alpha limit (0 otherwise), 8 the
    damage-growth limit of fix sph/damage (0 when absent)
 ------------------------------------------------------------------------- */
 
@@ -895,9 +1082,7 @@ double FixSPHPalpha::compute_vector(int n)
   if (n >= 1 && n <= NLIMIT) return limit[n - 1] < palpha::P_HUGE ? limit[n - 1] : 0.0;
   if (n == NLIMIT + 1) return binding;
   if (n == NLIMIT + 3) return lim_damage < palpha::P_HUGE ? lim_damage : 0.0;
-  if (binding == BIND_RHO) return limit_tag[LIM_RHO];
-  if (binding == BIND_E) return limit_tag[LIM_E];
-  return 0.0;
+  return binding_tag(binding);
 }
 
 void FixSPHPalpha::apply_dt(double dt)
@@ -995,17 +1180,25 @@ void FixSPHPalpha::unpack_restart(int nlocal, int nth)
     error->one(FLERR, "Fix sph/palpha: per-atom restart record of atom {} is truncated", atom->tag[nlocal]);
   init_atom(nlocal);
   int restored = 0;
+  bool drop_s = false, drop_a = false;
   for (int k = 0; k < n; ++k) {
     const int f = static_cast<int>(rec[3 + 2 * k]);
     if (f < 0 || f >= NFIELD)
       error->one(FLERR, "Fix sph/palpha: per-atom restart record of atom {} names unknown field {}",
                  atom->tag[nlocal], f);
-    if (!active[f] || !specs[f].persistent) continue;    // written by another closure layout
+    if (!active[f] || !specs[f].persistent) {    // written by another closure layout or with strength
+      const double val = rec[4 + 2 * k];
+      if (((f >= S_XX && f <= S_YZ) || f == EPS_P) && val != 0.0) drop_s = true;
+      if ((f == ALPHA || f == ALPHA_P) && val > 1.0) drop_a = true;
+      continue;
+    }
     arr[f][nlocal] = rec[4 + 2 * k];
     ++restored;
   }
   // derivatives of another layout's run are not this run's: start afresh
   if (restored != npersist) arr[VALID][nlocal] = 0.0;
+  dropped[0] += drop_s ? 1.0 : 0.0;
+  dropped[1] += drop_a ? 1.0 : 0.0;
 }
 
 int FixSPHPalpha::size_restart(int /*i*/)

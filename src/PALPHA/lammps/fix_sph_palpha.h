@@ -183,8 +183,14 @@ class FixSPHPalpha : public Fix {
   int adapt;
   double cfl, frac_rho, frac_e, dalpha_max, dt_max, dt_min;
   double rate_alpha_max;           // max |d alpha|/dt of the last step (local)
+  double rate_alpha_tag;           // the atom that has it (local; 0: none)
+  double dt_first;                 // the step of the fix's first run (for the collapse warning)
+  int warned_dt;                   // bits: 1 step collapse, 4 h at h_min (said once per run)
+  double over_steps, over_max, over_first;    // adapt no: steps above the Courant limit in this run
+  double dropped[2];               // restart: atoms whose stress / distension the current pair drops
+  double damaged_seen;             // atoms with D > 0 at the end of the last run while fix sph/damage acted
   double limit[NLIMIT];            // global time-step limits of the last scan (P_HUGE: none)
-  double limit_tag[NLIMIT];        // atom that sets the rho and e limits (0: none)
+  double limit_tag[NLIMIT];        // atom that sets each limit (0: none)
   double lim_damage;               // fix sph/damage's limit on the growth of D^(1/3) per step (P_HUGE: none)
   int binding;                     // which limit set the step (Binding)
 
@@ -203,7 +209,10 @@ class FixSPHPalpha : public Fix {
   void init_atom(int i);
   void set_h(int i, bool fresh);
   void scan_state();
+  void refuse_fixed_step_fixes();
+  void report_dropped_state();
   double compute_dt();
+  double binding_tag(int which) const;
   void apply_dt(double);
 };
 

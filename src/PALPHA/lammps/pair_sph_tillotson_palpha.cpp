@@ -17,6 +17,7 @@
 
 #include "fix_sph_damage.h"
 #include "fix_sph_palpha.h"
+#include "palpha_args.h"
 
 #include "atom.h"
 #include "citeme.h"
@@ -111,12 +112,14 @@ int unpack_sym3(palpha::Sym3 &a, const double *buf, int m)
 constexpr int RESTART_MAGIC = -7420;
 // 6: split, compacted_viscosity; 5: density; 4: h variable; 3: artificial_stress, correction, balsara (2-4 are read with the newer ones off)
 constexpr int RESTART_VERSION = 6;
+// h variable: h_min when not given, as a fraction of h_max
+constexpr double H_MIN_DEFAULT = 1.0e-3;
 }    // namespace
 
 /* ---------------------------------------------------------------------- */
 
 PairSPHTillotsonPalpha::PairSPHTillotsonPalpha(LAMMPS *lmp) :
-    Pair(lmp), have_materials(false), fix(nullptr), damage(nullptr), signal_max(0.0), corr_fallback_run(0.0), summary_due(true),
+    Pair(lmp), have_materials(false), fix(nullptr), damage(nullptr), signal_max(0.0), signal_tag(0.0), corr_fallback_run(0.0), summary_due(true),
     comm_stage(STAGE_STATE), nt1(0)
 {
   if (lmp->citeme) lmp->citeme->add(cite_pair_sph_palpha);
@@ -199,6 +202,7 @@ void PairSPHTillotsonPalpha::update_info()
   info.rate_dalpha = rate_step;
   info.rate_substeps = rate_maxsub;
   info.signal_rate = &signal_max;
+  info.signal_tag = &signal_tag;
   info.correction_fallbacks = &corr_fallback_run;
   info.pairs = pairs.empty() ? nullptr : pairs.data();
   info.h_var = h_var;
@@ -272,21 +276,15 @@ void PairSPHTillotsonPalpha::settings(int narg, char **arg)
   };
   // value k of keyword `key`, required to lie in [lo, hi] (`range` says so in the message)
   // a runaway token is named, clipped, before utils:: would echo all of it
-  auto token = [&](const std::string &key, int k) {
-    if (strlen(arg[iarg + k]) > 64)
-      error->all(FLERR, "Pair style sph/tillotson/palpha: {} expects a number, got '{}'", key,
-                 clip(arg[iarg + k]));
-  };
+  const char *who = "Pair style sph/tillotson/palpha";
   auto number = [&](const std::string &key, int k, double lo, double hi, const char *range) {
-    token(key, k);
-    const double v = utils::numeric(FLERR, arg[iarg + k], false, lmp);
+    const double v = palpha_args::number(FLERR, lmp, who, key, arg[iarg + k]);
     if (!(v >= lo && v <= hi))
       error->all(FLERR, "Pair style sph/tillotson/palpha: {} must be {}, got {}", key, range, arg[iarg + k]);
     return v;
   };
   auto integer = [&](const std::string &key, int lo, int hi, const char *range) {
-    token(key, 1);
-    const int v = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+    const int v = palpha_args::integer(FLERR, lmp, who, key, arg[iarg + 1]);
     if (v < lo || v > hi)
       error->all(FLERR, "Pair style sph/tillotson/palpha: {} must be {}, got {}", key, range, arg[iarg + 1]);
     return v;
@@ -344,24 +342,23 @@ void PairSPHTillotsonPalpha::settings(int narg, char **arg)
       iarg += 2;
     } else if (key == "correction") {
       need(1, key);
-      correction_on = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      correction_on = palpha_args::logical(FLERR, lmp, who, key, arg[iarg + 1]);
       iarg += 2;
     } else if (key == "balsara") {
       need(1, key);
-      balsara_on = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      balsara_on = palpha_args::logical(FLERR, lmp, who, key, arg[iarg + 1]);
       iarg += 2;
     } else if (key == "artificial_stress") {
       need(2, key);
       as_eps = number("artificial_stress eps", 1, 0.0, 10.0, "in [0, 10] (0: off)");
-      token("artificial_stress n", 2);
-      as_n = utils::inumeric(FLERR, arg[iarg + 2], false, lmp);
+      as_n = palpha_args::integer(FLERR, lmp, who, "artificial_stress n", arg[iarg + 2]);
       if (as_n < 1 || as_n > 16)
         error->all(FLERR, "Pair style sph/tillotson/palpha: artificial_stress n must be an integer in [1, 16], got {}",
                    arg[iarg + 2]);
       iarg += 3;
     } else if (key == "strength") {
       need(1, key);
-      strength_on = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      strength_on = palpha_args::logical(FLERR, lmp, who, key, arg[iarg + 1]);
       iarg += 2;
     } else if (key == "density") {
       density_sum = two_way(key, "density", "continuity", "summation");
@@ -423,8 +420,26 @@ void PairSPHTillotsonPalpha::settings(int narg, char **arg)
     if (!(h_max > 0.0))
       error->all(FLERR, "Pair style sph/tillotson/palpha: h variable needs h_max VALUE (m), the largest h an "
                         "atom may reach (it sets the ghost cutoff 2 h_max and the neighbour bins)");
+    // a default floor far below any compaction or shock (h follows rho^(-1/d):
+    // a factor 1000 in h is 1e9 in density in 3-D), so that a collapsing h
+    // stops there, is reported, and never reaches 1e-100 m
+    if (std::find(seen_h.begin(), seen_h.end(), "h_min") == seen_h.end()) h_min = H_MIN_DEFAULT * h_max;
     if (!(h_min < h_max))
       error->all(FLERR, "Pair style sph/tillotson/palpha: h_min {:g} must be smaller than h_max {:g}", h_min, h_max);
+    // summed density: the self term alone gives rho >= m W(0, h), so
+    // h = eta (m/rho)^(1/d) shrinks at every evaluation by at least the
+    // factor eta (W(0, h) h^d)^(-1/d) when that is below 1, whatever the
+    // neighbours (they only add to rho): h collapses
+    if (density_sum && h_eta > 0.0) {
+      const int dim = domain->dimension;
+      const double eta_min = palpha::dim_root(dim, palpha::cubic_spline_w(dim, 0.0, 1.0));
+      if (!(h_eta > eta_min))
+        error->all(FLERR,
+                   "Pair style sph/tillotson/palpha: h_init eta {:g} with density summation makes h collapse (the "
+                   "self term alone shrinks h by the factor eta (W(0,h) h^d)^(-1/d) = {:.4g} per evaluation in {}-D): "
+                   "eta must be > {:.4g} (1.2 to 1.5 is usual)",
+                   h_eta, h_eta / eta_min, dim, eta_min);
+    }
   }
   update_info();
 }
@@ -450,9 +465,8 @@ void PairSPHTillotsonPalpha::coeff(int narg, char **arg)
     int ilo, ihi, jlo, jhi;
     utils::bounds(FLERR, arg[0], 1, n, ilo, ihi, error);
     utils::bounds(FLERR, arg[1], 1, n, jlo, jhi, error);
-    if (strlen(arg[3]) > 64) error->all(FLERR, "pair_coeff h expects a length (m), got '{}'", clip(arg[3]));
-    const double h = utils::numeric(FLERR, arg[3], false, lmp);
-    if (!(h > 0.0) || !std::isfinite(h))
+    const double h = palpha_args::number(FLERR, lmp, "pair_coeff", "h", arg[3]);
+    if (!(h > 0.0))
       error->all(FLERR, "pair_coeff h must be a positive length (m), got {}", arg[3]);
     int count = 0;
     // a command whose type ranges do not overlap sets cross-type pairs only
@@ -699,7 +713,7 @@ void PairSPHTillotsonPalpha::eos_pass()
   const double *dalpha = opt(F::DALPHA);
   const double dt_pred = update->setupflag ? 0.0 : update->dt;    // setup sees the committed state
   palpha::SolveStats st = palpha::solve_stats_zero();
-  double rate_max = 0.0;
+  double rate_max = 0.0, rate_tag = 0.0;
   const bool strength = info.strength != 0;
   const double *dmg = damage ? damage->acting() : nullptr;
   const double *H = h_var ? fix->field(F::H) : nullptr;
@@ -733,15 +747,59 @@ void PairSPHTillotsonPalpha::eos_pass()
     P[i] = dmg ? palpha::damaged_pressure(r.P, dmg[i]) : r.P;
     if (split_on) kload[i] = palpha::loading_modulus(tt.mat, r.alpha, rho[i], e[i], r.P);
     if (front_flag()) compact[i] = palpha::front_state(porous, r.alpha, tt.mat.por.alpha0);
-    // with strength the signal speed is the longitudinal one (time step, viscosity)
+    // with strength the fastest wave is the longitudinal one: it sets the
+    // time step (also for a body at rest or in tension, where no pair
+    // approaches) and the viscosity's signal speed
     c[i] = (strength && tt.mat.str.mu > 0.0)
         ? palpha::longitudinal_speed(r.c, palpha::porous_shear_modulus(tt.mat.str, r.alpha), rho[i])
         : r.c;
     const double h_inv = H ? 1.0 / H[i] : pairs[t * nt1 + t].k.kern.h_inv;
-    rate_max = std::max(rate_max, palpha::signal_rate(h_inv, r.c, 0.0, av_alpha, av_beta));
+    const double ri = palpha::signal_rate(h_inv, c[i], 0.0, av_alpha, av_beta);
+    if (ri > rate_max || (ri == rate_max && static_cast<double>(tag[i]) < rate_tag))
+      rate_max = ri, rate_tag = static_cast<double>(tag[i]);
   }
   signal_max = rate_max;
+  signal_tag = rate_tag;
   fix->record_evaluation(st);
+}
+
+/* ----------------------------------------------------------------------
+   at the setup evaluation of a run: atoms with no neighbour within their
+   support 2 h (their density, pressure and force come from themselves
+   alone), counted and named once; the per-pair marks of ghosts return by
+   the reverse communication of the density stage
+------------------------------------------------------------------------- */
+
+void PairSPHTillotsonPalpha::check_isolated()
+{
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  const int newton_pair = force->newton_pair;
+  rhosum.assign(nall, 0.0);
+  auto mark = [&](int i, int j, double, double, double, double, const palpha::CubicSpline &) {
+    rhosum[i] = 1.0;
+    if (newton_pair || j < nlocal) rhosum[j] = 1.0;
+  };
+  if (h_var)
+    for_each_pair<true>(false, mark);
+  else
+    for_each_pair<false>(false, mark);
+  comm_stage = STAGE_DENSITY;
+  if (newton_pair) comm->reverse_comm(this);
+  comm_stage = STAGE_STATE;
+  double local[2] = {0.0, palpha::P_HUGE};
+  for (int i = 0; i < nlocal; ++i)
+    if (rhosum[i] == 0.0) local[0] += 1.0, local[1] = std::min(local[1], static_cast<double>(atom->tag[i]));
+  double all[2];
+  MPI_Allreduce(&local[0], &all[0], 1, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(&local[1], &all[1], 1, MPI_DOUBLE, MPI_MIN, world);
+  if (all[0] > 0.0 && comm->me == 0)
+    error->warning(FLERR,
+                   "Pair sph/tillotson/palpha: {:.0f} atoms have no neighbour within their support 2h at the "
+                   "start of this run (smallest ID {:.0f}): their density, pressure and force come from "
+                   "themselves alone. Expected for debris after a fragmentation; otherwise h is too small "
+                   "for the particle spacing (pair_coeff h, h_init eta, or a mass that does not match the "
+                   "density)",
+                   all[0], all[1]);
 }
 
 // the per-atom arrays of split stiffness and compacted_viscosity, for owned and ghost atoms
@@ -768,6 +826,7 @@ void PairSPHTillotsonPalpha::compute(int eflag, int vflag)
   }
   eos_pass();
   comm->forward_comm(this);
+  if (update->setupflag) check_isolated();
   if (correction_on || balsara_on) {
     if (h_var)
       gradient_pass<true>();
@@ -992,7 +1051,8 @@ template <int FEAT> void PairSPHTillotsonPalpha::pair_loop()
   // energy is zero and the global virial comes from f.r: per-pair tallies
   // are needed only for per-atom virials or without f.r
   const int tally = vflag_atom || cvflag_atom || (vflag_global && !vflag_fdotr);
-  double rate_max = signal_max;
+  double rate_max = signal_max, rate_tag = signal_tag;
+  const tagint *tag = atom->tag;
   double npairs = 0.0;
   const int inum = list->inum;
   const int *ilist = list->ilist, *numneigh = list->numneigh;
@@ -1105,7 +1165,7 @@ template <int FEAT> void PairSPHTillotsonPalpha::pair_loop()
         drho[j] += drho_j;
         de[j] += de_j;
       }
-      rate_max = std::max(rate_max, t.signal);
+      if (t.signal > rate_max) rate_max = t.signal, rate_tag = static_cast<double>(tag[i]);
       if (tally) {
         if constexpr (STRENGTH || ASTRESS || CORR)
           ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fx, fy, fz, dx, dy, dz);
@@ -1124,6 +1184,7 @@ template <int FEAT> void PairSPHTillotsonPalpha::pair_loop()
     }
   }
   signal_max = rate_max;
+  signal_tag = rate_tag;
   pvector[0] = npairs;
 }
 

@@ -96,6 +96,7 @@ class PairSPHTillotsonPalpha : public Pair {
   FixSPHPalpha *fix;
   FixSPHDamage *damage;    // fix sph/damage or nullptr (no damage: nothing changes)
   double signal_max;    // largest signal rate 1/dt of the last evaluation (this rank)
+  double signal_tag;    // the atom that has it (smallest ID on a tie; i of the pair for pair rates)
   double corr_fallback_run;    // correction fall-backs to C = I in this run (this rank; the fix reports)
   bool summary_due;     // print the per-type summary at the next init
 
@@ -122,6 +123,7 @@ class PairSPHTillotsonPalpha : public Pair {
   void update_info();
   void set_material(int itype, const std::string &name, const palpha::Material &m);
   void eos_pass();
+  void check_isolated();
   void reserve_front();
   // the front state per atom (solid, porous, compacted): split stiffness (pairs across the front) and compacted_viscosity
   bool front_flag() const { return split_on || cvisc != 1.0; }

@@ -62,6 +62,7 @@ struct PairInfo {
   double rate_dalpha;           // rate closure controls
   int rate_substeps;
   const double *signal_rate;    // largest signal rate 1/dt of the last evaluation (this rank)
+  const double *signal_tag;     // the atom ID that sets it (this rank)
   double *correction_fallbacks;    // kernel-correction fall-backs of the run (this rank; reset by the fix)
   const PairTable *pairs;          // pairs[itype * (ntypes + 1) + jtype] (h of a type: pairs[t * (ntypes + 1) + t])
   int h_var;                       // 1: h per atom (fix sph/palpha field H), 0: h per type pair (pairs)
