@@ -5,9 +5,8 @@
 # build and an ASan+UBSan build, warnings as errors) and Python (pytest).
 # Exits non-zero if any part fails; ends with the wall time of each part.
 # The LAMMPS suites run on $PALPHA_TEST_WORKERS pytest-xdist workers (default 2,
-# one per core; 1 = sequential); the tier-2 LAMMPS build runs at the lowest
-# priority in the background from the start, on the cycles the other parts
-# leave idle (doc/testing.md, "Run time").
+# one per core; 1 = sequential); the tier-2 LAMMPS build runs after the tier-1
+# tests (doc/testing.md, "Run time").
 set -uo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 VENV=${PALPHA_VENV:-$ROOT/.venv}
@@ -37,17 +36,8 @@ xdist() { [ "$WORKERS" -gt 1 ] && echo "-n $WORKERS --dist loadgroup"; }
 part "setup (tools/setup.sh)"
 if ! bash tools/setup.sh; then CUR_RESULT=FAILED; summary; echo "run_tests: setup failed"; exit 1; fi
 
-# Tier-2 LAMMPS (LAMMPS 4 Jul 2026 from Debian's source with KOKKOS + Open MPI),
-# built once (~12-15 min on 2 cores) and cached under ~/.cache/lammps-palpha:
-# started now under nice 19 in the background, so that the parts below have the
-# cores first and the build takes what they leave idle (downloads, unpacking,
-# serial compiles and links, 1-core tests, the tails of parallel parts). Its apt
-# step (Open MPI & co.) runs after setup's, never beside it; the tier-1 parts use
-# the wheel's MPICH by absolute path. Its log is printed where tier 2 waits for it.
 T2LOG=$ROOT/build/tier2-build.log
 mkdir -p build
-nice -n 19 bash tools/tier2/build_lammps.sh > "$T2LOG" 2>&1 &
-T2PID=$!
 
 part "C++ release build + ctest"
 run cmake -S . -B build/tests -G Ninja -DPALPHA_BUILD_TESTS=ON -DCMAKE_BUILD_TYPE=Release
@@ -73,10 +63,15 @@ run env PALPHA_STRICT=1 "$VENV/bin/python" -m pytest -q -rs $(xdist) --durations
 
 # Tier 2: our plugin is built against the tier-2 LAMMPS and the tier-2 selection of the
 # same LAMMPS tests (unittest/lammps/conftest.py, TIER2) runs through its lmp.
-part "tier-2 LAMMPS build (wait for the background)"
+# Tier-2 LAMMPS (LAMMPS 4 Jul 2026 from Debian's source with KOKKOS + Open MPI),
+# built once (~12-15 min on 2 cores) and cached under ~/.cache/lammps-palpha. In the
+# foreground, after the tier-1 tests: built in the background beside them (nice 19)
+# it slowed their MPI runs, whose ranks busy-wait, so much that tier 1 took 27 min
+# instead of ~10 (doc/testing.md, "Run time").
+part "tier-2 LAMMPS build"
 t2ok=0
-wait "$T2PID" && t2ok=1
-echo "==== tools/tier2/build_lammps.sh (nice 19, in the background since the setup; log $T2LOG)"
+bash tools/tier2/build_lammps.sh > "$T2LOG" 2>&1 && t2ok=1
+echo "==== tools/tier2/build_lammps.sh (log $T2LOG)"
 cat "$T2LOG"
 if [ $t2ok -eq 1 ]; then
   part "tier-2 plugin build"
